@@ -1,0 +1,8 @@
+#include "app/version.h"
+
+namespace b747::app {
+
+std::string_view version() { return B747SIM_VERSION; }
+std::string_view git_commit() { return B747SIM_GIT_COMMIT; }
+
+}  // namespace b747::app

@@ -1,0 +1,39 @@
+// One PID channel of the outer loop (paper eqs. 1-2): u = P e + I ∫e dt + D de/dt (+ feedforward),
+// with an output limit and anti-windup by conditional integration: the integrator stops while
+// the output is saturated and the error would drive it further into the limit.
+#pragma once
+
+namespace b747::control {
+
+struct PidGains {
+  double kp = 0.0;
+  double ki = 0.0;
+  double kd = 0.0;
+  double out_min = -1.0;
+  double out_max = 1.0;
+};
+
+class Pid {
+ public:
+  explicit Pid(PidGains gains);
+
+  // Clears the integrator and the derivative memory; the first step after a reset uses no D term.
+  void reset(double integral = 0.0);
+
+  // Advances by dt_s with error e = measured - reference (the paper's sign) and an additive
+  // feedforward (the α term of eq. 1); returns the limited output.
+  double step(double error, double dt_s, double feedforward = 0.0);
+
+  double integral() const { return integral_; }
+  bool saturated() const { return saturated_; }
+  const PidGains& gains() const { return gains_; }
+
+ private:
+  PidGains gains_;
+  double integral_ = 0.0;
+  double previous_error_ = 0.0;
+  bool has_previous_ = false;
+  bool saturated_ = false;
+};
+
+}  // namespace b747::control

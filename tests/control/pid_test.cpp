@@ -1,0 +1,34 @@
+#include "control/pid.h"
+
+#include <gtest/gtest.h>
+
+namespace b747::control {
+namespace {
+
+TEST(Pid, ProportionalIntegralDerivativeTerms) {
+  Pid pid({.kp = 2.0, .ki = 0.5, .kd = 0.1, .out_min = -100, .out_max = 100});
+  EXPECT_DOUBLE_EQ(pid.step(1.0, 0.1), 2.0 + 0.5 * 0.1);  // no D on the first step
+  // second step: e = 3, ∫e = 0.1 + 0.3, de/dt = 20
+  EXPECT_DOUBLE_EQ(pid.step(3.0, 0.1), 6.0 + 0.5 * 0.4 + 0.1 * 20.0);
+  EXPECT_DOUBLE_EQ(pid.step(3.0, 0.1, 0.25), 6.0 + 0.5 * 0.7 + 0.25);
+}
+
+TEST(Pid, AntiWindupHoldsTheIntegratorWhileSaturated) {
+  Pid pid({.kp = 1.0, .ki = 1.0, .kd = 0.0, .out_min = -1.0, .out_max = 1.0});
+  for (int k = 0; k < 100; ++k) EXPECT_DOUBLE_EQ(pid.step(5.0, 0.1), 1.0);
+  EXPECT_TRUE(pid.saturated());
+  EXPECT_LT(pid.integral(), 1.0);  // it would be 50 without anti-windup
+  // a reversed error leaves saturation at once instead of unwinding 50 s of integral
+  EXPECT_LT(pid.step(-0.5, 0.1), 0.5);
+}
+
+TEST(Pid, ResetClearsMemory) {
+  Pid pid({.kp = 0.0, .ki = 1.0, .kd = 1.0, .out_min = -10, .out_max = 10});
+  pid.step(1.0, 1.0);
+  pid.reset();
+  EXPECT_DOUBLE_EQ(pid.integral(), 0.0);
+  EXPECT_DOUBLE_EQ(pid.step(2.0, 1.0), 2.0);  // integral only: no derivative after reset
+}
+
+}  // namespace
+}  // namespace b747::control
