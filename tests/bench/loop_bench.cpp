@@ -1,0 +1,50 @@
+// Loop overhead per 100 Hz tick: the TickLoop with its stages and the CVODE advance, on a
+// trivial plant, so what is measured is the machinery, not the aircraft.
+#include <benchmark/benchmark.h>
+
+#include "app/tick_loop.h"
+
+namespace {
+
+using namespace b747::app;
+
+class Decay : public OdeSystem {
+ public:
+  double u = 0.0;
+  int size() const override { return 3; }
+  int derivatives(double, const double* x, double* xdot) noexcept override {
+    for (int i = 0; i < 3; ++i) xdot[i] = u - x[i];
+    return 0;
+  }
+};
+
+// range(0): 1 = re-initialise at every 10 Hz command change, 0 = let CVODE step across it
+void BM_TickLoopOverhead(benchmark::State& state) {
+  const bool reinit = state.range(0) == 1;
+  const std::int64_t ticks = 30000;  // the 300 s paper flight
+  for (auto _ : state) {
+    Decay sys;
+    const double x0[3] = {0.0, 0.0, 0.0};
+    IntegratorSettings settings;
+    settings.relative_tol = 1e-6;
+    settings.absolute_tol = 1e-8;
+    CvodeIntegrator integrator(sys, settings, 0.0, x0);
+    TickLoop loop(0.01);
+    double sink = 0.0;
+    loop.add_stage("sensors", 1, [&](const Tick& t) { sink += t.x[0]; });
+    loop.add_stage("controller", 10, [&](const Tick& t) {
+      sys.u = (t.k / 10) % 2 == 0 ? 1.0 : -1.0;
+      if (reinit) loop.mark_discontinuity();
+    });
+    loop.run(integrator, ticks, nullptr);
+    benchmark::DoNotOptimize(sink);
+  }
+  state.SetItemsProcessed(state.iterations() * ticks);
+  state.counters["ns_per_tick"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * ticks), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_TickLoopOverhead)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
