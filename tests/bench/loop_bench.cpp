@@ -18,9 +18,11 @@ class Decay : public OdeSystem {
   }
 };
 
-// range(0): 1 = re-initialise at every 10 Hz command change, 0 = let CVODE step across it
+// range(0): the held input jumps (and CVODE restarts) every N ticks: 10 = the 10 Hz commands
+// alone, 1 = also a new turbulence sample every tick. Stepping across a jump without a restart
+// is not an option: CVODE's error test fails repeatedly at the jump (CV_ERR_FAILURE).
 void BM_TickLoopOverhead(benchmark::State& state) {
-  const bool reinit = state.range(0) == 1;
+  const int every = static_cast<int>(state.range(0));
   const std::int64_t ticks = 30000;  // the 300 s paper flight
   for (auto _ : state) {
     Decay sys;
@@ -32,9 +34,9 @@ void BM_TickLoopOverhead(benchmark::State& state) {
     TickLoop loop(0.01);
     double sink = 0.0;
     loop.add_stage("sensors", 1, [&](const Tick& t) { sink += t.x[0]; });
-    loop.add_stage("controller", 10, [&](const Tick& t) {
+    loop.add_stage("inputs", every, [&](const Tick& t) {
       sys.u = (t.k / 10) % 2 == 0 ? 1.0 : -1.0;
-      if (reinit) loop.mark_discontinuity();
+      loop.mark_discontinuity();
     });
     loop.run(integrator, ticks, nullptr);
     benchmark::DoNotOptimize(sink);
@@ -43,7 +45,7 @@ void BM_TickLoopOverhead(benchmark::State& state) {
   state.counters["ns_per_tick"] = benchmark::Counter(
       static_cast<double>(state.iterations() * ticks), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_TickLoopOverhead)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TickLoopOverhead)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
