@@ -26,7 +26,8 @@ endif()
 # Warnings and sanitizers apply to our targets only, through this interface target.
 add_library(b747_options INTERFACE)
 target_compile_options(b747_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                       -Wno-sign-conversion)
+                       -Wno-sign-conversion
+                       -Wno-missing-field-initializers)  # C++20 designated initializers
 if(B747SIM_WERROR)
   target_compile_options(b747_options INTERFACE -Werror)
 endif()
