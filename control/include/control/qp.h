@@ -3,46 +3,108 @@
 //   minimise   ½ xᵀ H x + gᵀ x     over x ∈ ℝⁿ
 //   subject to A x ≤ b              (m rows; a row with b = +∞ is inactive and never added)
 //
-// H must be symmetric positive definite. The algorithm is the Goldfarb–Idnani dual active-set
-// method, warm-started from the previous solve's active set when the sizes match. A status
-// says how a solve ended; only misuse (wrong sizes) throws. solution() holds the last *solved*
-// x and is never overwritten by an intermediate iterate.
+// H must be symmetric positive definite (its lower triangle is read). The algorithm is the
+// Goldfarb–Idnani dual active-set method, warm-started from the previous solve's active set when
+// one exists. A status says how a solve ended; only misuse (wrong sizes) throws. solution(),
+// multipliers() and active_set() describe the last *solved* problem and are never overwritten by
+// an intermediate iterate. docs/qp.md derives the steps and lists the tests.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Cholesky>
+#include <span>
+#include <vector>
 
 namespace b747::control {
 
-enum class QpStatus { solved, max_iterations, infeasible, numerical_failure };
+enum class QpStatus {
+  solved,             // KKT point found: Hx + g + Aᵀλ = 0, Ax ≤ b (within tolerance), λ ≥ 0
+  max_iterations,     // active-set change budget spent before optimality
+  infeasible,         // a certificate was found: a violated row is a nonpositive combination
+                      // of active rows (dual unbounded), a zero row with b < 0, or b = −∞
+  numerical_failure,  // H not positive definite, or a non-finite number in the data
+};
 
 const char* to_string(QpStatus status);
 
 struct QpSettings {
-  int max_iterations = 200;         // active-set changes per solve
-  double feasibility_tol = 1e-9;    // accepted A x - b violation
-  bool warm_start = true;           // start from the previous active set
+  int max_iterations = 200;        // active-set changes (adds + drops) per solve, ≥ 0
+  double feasibility_tol = 1e-9;   // accepted violation (a_iᵀx − b_i)/‖a_i‖, a distance in x
+  bool warm_start = true;          // start from the previous solved active set
 };
 
 class DenseQp {
  public:
   DenseQp(int num_variables, int num_constraints, QpSettings settings = {});
 
+  // Throws std::invalid_argument unless H is n×n, g n, A m×n, b m (the constructor's n, m).
   QpStatus solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
                  const Eigen::Ref<const Eigen::VectorXd>& g,
                  const Eigen::Ref<const Eigen::MatrixXd>& A,
                  const Eigen::Ref<const Eigen::VectorXd>& b);
 
-  // The last solved minimiser and its multipliers (λ ≥ 0, one per row of A).
-  const Eigen::VectorXd& solution() const;
-  const Eigen::VectorXd& multipliers() const;
-  int iterations() const;           // of the last solve
-  int active_set_size() const;      // of the last solve
-  void clear_warm_start();
+  // The last solved minimiser and its multipliers (λ ≥ 0, one per row of A; zero off the active
+  // set). Zero before the first successful solve.
+  const Eigen::VectorXd& solution() const { return x_solved_; }
+  const Eigen::VectorXd& multipliers() const { return lambda_solved_; }
+  int iterations() const { return iterations_; }  // of the last call, whatever its status
+  int active_set_size() const { return num_solved_active_; }  // of the last solved problem
+  // Row indices of the last solved problem's active set, in the order they were added.
+  std::span<const int> active_set() const {
+    return {solved_active_.data(), static_cast<std::size_t>(num_solved_active_)};
+  }
+  void clear_warm_start() { num_solved_active_warm_ = 0; }
+
+  int num_variables() const { return n_; }
+  int num_constraints() const { return m_; }
+  const QpSettings& settings() const { return settings_; }
 
  private:
-  // implementation-defined workspace, all sized in the constructor
-  struct Workspace;
-  // (the implementation chooses its members; this header fixes only the public contract)
+  enum class RowKind : unsigned char { skipped, candidate, active };
+
+  QpStatus run(const Eigen::Ref<const Eigen::MatrixXd>& H,
+               const Eigen::Ref<const Eigen::VectorXd>& g,
+               const Eigen::Ref<const Eigen::MatrixXd>& A,
+               const Eigen::Ref<const Eigen::VectorXd>& b);
+  QpStatus classify_rows(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                         const Eigen::Ref<const Eigen::VectorXd>& b);
+  void load_warm_start(const Eigen::Ref<const Eigen::VectorXd>& g,
+                       const Eigen::Ref<const Eigen::MatrixXd>& A,
+                       const Eigen::Ref<const Eigen::VectorXd>& b);
+  // d = Jᵀ a_row; returns whether a_row is independent of the active normals.
+  bool project_row(const Eigen::Ref<const Eigen::MatrixXd>& A, int row);
+  void add_projected_row(int row, double lambda);
+  void drop_active(int position);
+  // x and λ_A of the equality-constrained minimiser on the active set (λ clipped at 0).
+  void solve_on_active_set(const Eigen::Ref<const Eigen::VectorXd>& g,
+                           const Eigen::Ref<const Eigen::VectorXd>& b);
+
+  int n_;
+  int m_;
+  QpSettings settings_;
+
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::MatrixXd J_;  // L⁻ᵀQ: columns [0, q) span the active normals, [q, n) their H-complement
+  Eigen::MatrixXd R_;  // q×q upper-triangular: Jᵀ N_A = [R; 0]
+  Eigen::VectorXd x_;
+  Eigen::VectorXd lambda_active_;  // multipliers of active_[0..q)
+  Eigen::VectorXd a_row_;          // the row being added, contiguous
+  Eigen::VectorXd d_;              // Jᵀ a_row
+  Eigen::VectorXd z_;              // primal step direction
+  Eigen::VectorXd r_;              // dual step direction of the active multipliers
+  Eigen::VectorXd w_;              // scratch for solve_on_active_set
+  Eigen::VectorXd Ax_;
+  Eigen::VectorXd inv_row_norm_;
+  std::vector<RowKind> row_kind_;
+  std::vector<int> active_;
+  int q_ = 0;
+  int iterations_ = 0;
+
+  Eigen::VectorXd x_solved_;
+  Eigen::VectorXd lambda_solved_;
+  std::vector<int> solved_active_;
+  int num_solved_active_ = 0;
+  int num_solved_active_warm_ = 0;  // how much of solved_active_ a warm start may use
 };
 
 }  // namespace b747::control
