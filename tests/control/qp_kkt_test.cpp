@@ -29,7 +29,8 @@ void report(const char* what, const KktResiduals& worst) {
               what, worst.stationarity, worst.primal, worst.dual, worst.complementarity);
 }
 
-// 10⁴ random feasible problems, n ∈ {20, 35} and 100–450 rows, H condition up to about 10⁴.
+// 10⁴ random feasible problems, n ∈ {20, 35} and 100–450 rows, H condition up to about 10⁴,
+// half of them with a degenerate optimal vertex.
 TEST(QpKkt, RandomProductionSizeProblemsSatisfyKkt) {
   Random random(20260412);
   KktResiduals worst;
@@ -39,7 +40,8 @@ TEST(QpKkt, RandomProductionSizeProblemsSatisfyKkt) {
     const int n = k % 2 == 0 ? 20 : 35;
     const int m = random.integer(100, 450);
     const double delta = k % 3 == 0 ? 1e-4 : (k % 3 == 1 ? 1e-2 : 1.0);
-    const qp_test::Qp qp = qp_test::random_feasible_qp(random, n, m, delta);
+    const auto vertex = k % 4 < 2 ? qp_test::Vertex::generic : qp_test::Vertex::degenerate;
+    const qp_test::Qp qp = qp_test::random_feasible_qp(random, n, m, delta, vertex);
     DenseQp solver(n, m);
     const QpStatus status = solver.solve(qp.H, qp.g, qp.A, qp.b);
     ASSERT_EQ(status, QpStatus::solved) << "problem " << k << ": " << to_string(status);

@@ -50,17 +50,25 @@ struct Qp {
   Eigen::VectorXd b;
 };
 
+enum class Vertex { generic, degenerate };
+
 // H = MᵀM/n + δI (condition number up to about 1/δ); rows of A uniform in [-1, 1]; b chosen so
-// that a random point x_f is feasible with about a third of the rows tight there; g pulls the
-// unconstrained minimiser far outside, so that many rows end up active.
-inline Qp random_feasible_qp(Random& random, int n, int m, double delta = 1e-2) {
+// that a random point x_f is feasible, strictly for a generic problem, and with about a third of
+// the rows through x_f for a degenerate one (so the optimum is often a vertex lying on more than
+// n rows, where the multipliers are not unique); g pulls the unconstrained minimiser far
+// outside, so that many rows end up active.
+inline Qp random_feasible_qp(Random& random, int n, int m, double delta = 1e-2,
+                             Vertex vertex = Vertex::generic) {
   Qp qp;
   const Eigen::MatrixXd M = random.uniform_matrix(n, n);
   qp.H = M.transpose() * M / n + delta * Eigen::MatrixXd::Identity(n, n);
   qp.A = random.uniform_matrix(m, n);
   const Eigen::VectorXd x_feasible = random.uniform_vector(n);
   qp.b = qp.A * x_feasible;
-  for (int i = 0; i < m; ++i) qp.b(i) += std::max(0.0, random.uniform(-0.5, 1.0));
+  for (int i = 0; i < m; ++i) {
+    qp.b(i) += vertex == Vertex::degenerate ? std::max(0.0, random.uniform(-0.5, 1.0))
+                                            : random.uniform(0.01, 1.0);
+  }
   const Eigen::VectorXd x_target = x_feasible + 3.0 * random.uniform_vector(n);
   qp.g = -qp.H * x_target;
   return qp;
