@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <system_error>
 
@@ -229,9 +230,14 @@ void Context::report(const Location& at, std::string_view path, std::string_view
   errors_.push_back(std::move(message));
 }
 
-bool Context::enter_file(const std::string& file) {
-  if (std::find(open_files_.begin(), open_files_.end(), file) != open_files_.end()) return false;
-  open_files_.push_back(file);
+bool Context::enter_file(std::string_view file) {
+  std::error_code ec;
+  std::string identity = std::filesystem::weakly_canonical(std::filesystem::path(file), ec).string();
+  if (ec) identity = std::string(file);
+  if (std::find(open_files_.begin(), open_files_.end(), identity) != open_files_.end()) {
+    return false;
+  }
+  open_files_.push_back(std::move(identity));
   return true;
 }
 

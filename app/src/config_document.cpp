@@ -143,9 +143,7 @@ IncludeSource::IncludeSource(Context& ctx, const YAML::Node& node, const Locatio
     ctx.report(written_at, path, message + ")");
     return;
   }
-  std::error_code ec;
-  const std::string identity = fs::weakly_canonical(file_, ec).string();
-  if (!ctx.enter_file(identity)) {
+  if (!ctx.enter_file(file_)) {
     ctx.report(written_at, path, "include cycle: '" + file_ + "' is already being read");
     return;
   }

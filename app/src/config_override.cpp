@@ -43,6 +43,17 @@ bool has_only_keys(const YAML::Node& map, std::initializer_list<std::string_view
   return found;
 }
 
+/// A scalar is taken for an include's path, and a path through it for an entry of the
+/// include's `set:`, only when it names a YAML file.
+bool names_yaml_file(const YAML::Node& node) {
+  if (!node.IsScalar()) return false;
+  const std::string& text = node.Scalar();
+  const auto ends_with = [&text](std::string_view suffix) {
+    return text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  return ends_with(".yaml") || ends_with(".yml");
+}
+
 /// Puts `value` under `key` in `map`, replacing an existing entry.
 void put(YAML::Node& map, std::string_view key, const YAML::Node& value, const Origin& origin) {
   YAML::Node existing;
@@ -130,7 +141,7 @@ std::optional<std::string> assign_at(YAML::Node& root, const std::vector<PathSeg
       current.reset(inline_value);
     }
     // Passing through an included file: the rest of the path becomes an entry of its `set:`.
-    if (current.IsScalar() ||
+    if (names_yaml_file(current) ||
         (!names_include_key && has_only_keys(current, {"file", "set"}, "file"))) {
       const std::string rest = key_path_text(segments, i);
       if (current.IsScalar()) {

@@ -69,7 +69,7 @@ class Context {
   std::vector<std::string> take_errors() { return std::move(errors_); }
 
   /// Include cycle guard: false (and nothing pushed) when `file` is already being read.
-  bool enter_file(const std::string& file);
+  bool enter_file(std::string_view file);
   void leave_file() { open_files_.pop_back(); }
 
  private:

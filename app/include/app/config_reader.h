@@ -34,6 +34,7 @@ YAML::Node parse_document(std::string_view text, std::string_view file_label);
 template <class T>
 T decode(const YAML::Node& document, std::string_view file_label) {
   config_detail::Context ctx;
+  ctx.enter_file(file_label);  // so that an include of this very file is a cycle
   const config_detail::Location start = config_detail::document_start(file_label);
   T value{};
   config_detail::decode_value(ctx, document, config_detail::locate(document, start), "", value,
