@@ -227,7 +227,20 @@ void Context::report(const Location& at, std::string_view path, std::string_view
     message += path.empty() ? std::string(": ") : ' ' + std::string(path) + ": ";
   }
   message += what;
-  errors_.push_back(std::move(message));
+  // One message per line, whatever bytes the keys and values contain.
+  std::string printable;
+  for (const char c : message) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
+      constexpr char kHex[] = "0123456789abcdef";
+      printable += "\\x";
+      printable += kHex[byte >> 4];
+      printable += kHex[byte & 0xf];
+    } else {
+      printable += c;
+    }
+  }
+  errors_.push_back(std::move(printable));
 }
 
 bool Context::enter_file(std::string_view file) {

@@ -30,7 +30,6 @@ template <class U> struct is_included<Included<U>> : std::true_type {};
 template <class T> struct range_of { using type = T; };
 template <class U, class A> struct range_of<std::vector<U, A>> : range_of<U> {};
 template <class U, std::size_t N> struct range_of<std::array<U, N>> : range_of<U> {};
-template <class U> struct range_of<Included<U>> : range_of<U> {};
 template <class T> using range_t = typename range_of<T>::type;
 template <class T>
 concept Rangeable = std::is_arithmetic_v<range_t<T>> && !std::is_same_v<range_t<T>, bool>;
