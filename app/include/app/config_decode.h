@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -24,12 +25,16 @@ template <class T> struct is_array : std::false_type {};
 template <class U, std::size_t N> struct is_array<std::array<U, N>> : std::true_type {};
 template <class T> struct is_included : std::false_type {};
 template <class U> struct is_included<Included<U>> : std::true_type {};
+/// std::optional<T>: a field that may be absent (written by `v.optional`); empty when absent.
+template <class T> struct is_std_optional : std::false_type {};
+template <class U> struct is_std_optional<std::optional<U>> : std::true_type {};
 
 /// The element type a `min, max` range applies to: the number itself, or each number of a
 /// vector or array (an extension of the protocol).
 template <class T> struct range_of { using type = T; };
 template <class U, class A> struct range_of<std::vector<U, A>> : range_of<U> {};
 template <class U, std::size_t N> struct range_of<std::array<U, N>> : range_of<U> {};
+template <class U> struct range_of<std::optional<U>> : range_of<U> {};
 template <class T> using range_t = typename range_of<T>::type;
 template <class T>
 concept Rangeable = std::is_arithmetic_v<range_t<T>> && !std::is_same_v<range_t<T>, bool>;
@@ -186,7 +191,12 @@ class Checker {
 template <class T, class B>
 void decode_value(Context& ctx, const YAML::Node& node, const Location& at,
                   const std::string& path, T& out, const B& bounds) {
-  if constexpr (is_vector<T>::value) {
+  if constexpr (is_std_optional<T>::value) {
+    typename T::value_type value{};
+    const std::size_t errors_before = ctx.error_count();
+    decode_value(ctx, node, at, path, value, bounds);
+    if (ctx.error_count() == errors_before) out = std::move(value);
+  } else if constexpr (is_vector<T>::value) {
     if (!expect_sequence(ctx, node, at, path, 0, "")) return;
     out.clear();
     out.reserve(node.size());

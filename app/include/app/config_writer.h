@@ -55,8 +55,12 @@ class Writer {
 
  private:
   template <class T> void write(std::string_view key, const T& value) {
-    out_ << YAML::Key << std::string(key) << YAML::Value;
-    write_value(out_, value);
+    if constexpr (is_std_optional<T>::value) {
+      if (value) write(key, *value);  // an empty optional is an absent key
+    } else {
+      out_ << YAML::Key << std::string(key) << YAML::Value;
+      write_value(out_, value);
+    }
   }
   template <class E>
   void write_choice(std::string_view key, const E& value,
