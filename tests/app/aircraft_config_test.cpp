@@ -3,6 +3,7 @@
 // paper's condition, the signs of every surface, and the consistency of the thrust line.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -162,6 +163,112 @@ TEST(AircraftConfig, BodyAxisLateralDerivativesMatchTableIX8) {
       {"N'dr", primed_N(s[Aero::Cl_dr], s[Aero::Cn_dr], 1.0), -0.233},
   };
   for (const Row& r : rows) EXPECT_NEAR(r.model, r.table, 0.02 * std::fabs(r.table)) << r.what;
+}
+
+// Classic RK4 with the commands and gust held, as the app holds them over a tick.
+State rk4(const Model& m, const Data& d, State x, const Commands& u, double t0, double t1, double dt) {
+  const auto f = [&](double t, const State& s) {
+    State k{};
+    EXPECT_EQ(derivatives(m, d, t, s.data(), u, Gust{}, k.data()), Status::ok);
+    return k;
+  };
+  const auto axpy = [](const State& a, double h, const State& k) {
+    State r;
+    for (std::size_t i = 0; i < kNumStates; ++i) r[i] = a[i] + h * k[i];
+    return r;
+  };
+  const long steps = std::lround((t1 - t0) / dt);
+  for (long n = 0; n < steps; ++n) {
+    const double t = t0 + static_cast<double>(n) * dt;
+    const State k1 = f(t, x), k2 = f(t + dt / 2, axpy(x, dt / 2, k1));
+    const State k3 = f(t + dt / 2, axpy(x, dt / 2, k2)), k4 = f(t + dt, axpy(x, dt, k3));
+    for (std::size_t i = 0; i < kNumStates; ++i) x[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  }
+  return x;
+}
+
+TrimSpec paper_condition() {
+  TrimSpec s = level(980.0, 92.6, 20.0, false);
+  s.heading_deg = 180.0;
+  return s;
+}
+
+// The paper's initial condition (Sec. V): 980 m, 92.6 m/s, heading 180 deg; flaps 20 / gear up
+// and the FC1/FC2 mass (docs/aircraft-model.md explains the choice).
+TEST(AircraftConfig, TrimAtPaperCondition) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  EXPECT_LT(t.residual_norm, 1e-8);
+  std::printf("paper trim: alpha %.3f deg, theta %.3f deg, stab %.3f deg, elevator %.3f deg, EPR %.4f,"
+              " thrust/engine %.1f kN, iterations %d\n",
+              t.alpha_rad / kDeg, t.theta_rad / kDeg, t.u[Control::stabilizer] / kDeg,
+              t.u[Control::right_inner_elevator] / kDeg, t.epr,
+              observe(model(), d, t.x.data()).thrust_N[0] / 1e3, t.iterations);
+  EXPECT_NEAR(t.theta_rad, t.alpha_rad, 1e-9);  // level flight: gamma = 0
+  EXPECT_NEAR(t.beta_rad, 0.0, 1e-12);
+  EXPECT_NEAR(t.phi_rad, 0.0, 1e-9);
+  const FlightState fs = observe(model(), d, t.x.data());
+  EXPECT_NEAR(fs.psi_rad, std::numbers::pi, 1e-9);
+  EXPECT_NEAR(fs.V_tas_mps, 92.6, 1e-9);
+  EXPECT_NEAR(fs.h_m, 980.0, 1e-9);
+  // All derivatives but position vanish: the run starts trimmed.
+  State xdot{};
+  derivatives(model(), d, 0.0, t.x.data(), t.u, Gust{}, xdot.data());
+  for (std::size_t i = kU; i < kNumStates; ++i)
+    if (i < kQuatW || i > kQuatZ) {
+      EXPECT_NEAR(xdot[i], 0.0, 1e-8) << "state " << i;
+    }
+  // ... and 60 s of open-loop flight stay there.
+  const State x60 = rk4(model(), d, t.x, t.u, 0.0, 60.0, 0.01);
+  const FlightState f60 = observe(model(), d, x60.data());
+  EXPECT_NEAR(f60.h_m, 980.0, 0.01);
+  EXPECT_NEAR(f60.V_tas_mps, 92.6, 1e-3);
+  EXPECT_NEAR(f60.x_north_m, -92.6 * 60.0, 0.01);
+}
+
+TEST(AircraftConfig, TrimSteadyTurnAndClimb) {
+  const Data d = make_data(model());
+  TrimSpec turn = paper_condition();
+  turn.turn_rate_deg_s = 1.5;
+  const TrimResult tt = trim(model(), d, turn);
+  EXPECT_LT(tt.residual_norm, 1e-8);
+  // Coordinated turn: tan(phi) close to V psi_dot / g (exact for beta = 0 and small theta).
+  EXPECT_NEAR(std::tan(tt.phi_rad), 92.6 * 1.5 * kDeg / 9.80665, 0.01);
+  const State x20 = rk4(model(), d, tt.x, tt.u, 0.0, 20.0, 0.01);
+  const FlightState f20 = observe(model(), d, x20.data());
+  EXPECT_NEAR(std::remainder(f20.psi_rad - (std::numbers::pi + 30.0 * kDeg), 2 * std::numbers::pi), 0.0, 1e-4);
+  EXPECT_NEAR(f20.h_m, 980.0, 0.01);
+
+  TrimSpec climb = paper_condition();
+  climb.flight_path_deg = 3.0;
+  const TrimResult tc = trim(model(), d, climb);
+  EXPECT_LT(tc.residual_norm, 1e-8);
+  EXPECT_NEAR(tc.theta_rad - tc.alpha_rad, 3.0 * kDeg, 1e-6);
+  State xdot{};
+  derivatives(model(), d, 0.0, tc.x.data(), tc.u, Gust{}, xdot.data());
+  EXPECT_NEAR(-xdot[kZDown], 92.6 * std::sin(3.0 * kDeg), 1e-8);
+  // Not exactly steady: the air thins by ~0.5 % over the 48 m climbed, so the aircraft falls
+  // slowly behind the straight line.
+  const State x10 = rk4(model(), d, tc.x, tc.u, 0.0, 10.0, 0.01);
+  EXPECT_NEAR(observe(model(), d, x10.data()).h_m, 980.0 + 10.0 * 92.6 * std::sin(3.0 * kDeg), 1.0);
+}
+
+TEST(AircraftConfig, TrimFailsClearlyBeyondTheEnvelope) {
+  const Data d = make_data(model());
+  TrimSpec slow = paper_condition();
+  slow.V_tas_mps = 45.0;  // far below the flaps-20 stall speed
+  EXPECT_THROW(trim(model(), d, slow), TrimError);
+}
+
+// Each engine sits on CR-2144's thrust line: 10 ft perpendicular distance below the CG at
+// xi = 2.5 deg (b747-data.md §2.3, §9.2).
+TEST(AircraftConfig, EnginesLieOnTheCr2144ThrustLine) {
+  for (const EngineMount& e : model().engines) {
+    const Eigen::Vector3d arm = e.position_b_m.cross(model().thrust_direction_b);
+    EXPECT_NEAR(arm.y(), 10.0 * kFt, 0.005);  // nose-up pitching moment per newton of thrust
+  }
+  EXPECT_NEAR(model().engines[0].position_b_m.y(), -69.4 * kFt, 0.01);
+  EXPECT_NEAR(model().engines[2].position_b_m.y(), 39.6 * kFt, 0.01);
 }
 
 }  // namespace
