@@ -13,6 +13,8 @@
 #include "aircraft/linearize.h"
 #include "aircraft/model.h"
 #include "aircraft/plant.h"
+#include "aircraft/propulsion.h"
+#include "aircraft/servos.h"
 #include "aircraft/trim.h"
 #include "app/config_reader.h"
 
@@ -269,6 +271,223 @@ TEST(AircraftConfig, EnginesLieOnTheCr2144ThrustLine) {
   }
   EXPECT_NEAR(model().engines[0].position_b_m.y(), -69.4 * kFt, 0.01);
   EXPECT_NEAR(model().engines[2].position_b_m.y(), 39.6 * kFt, 0.01);
+}
+
+struct Coefficients {
+  double CL = 0, CD = 0, CY = 0, Cl = 0, Cm = 0, Cn = 0;
+};
+
+Coefficients coefficients(const Model& m, const Data& d, const State& x) {
+  const FlightState fs = observe(m, d, x.data());
+  AirData air;
+  air.V_mps = fs.V_tas_mps;
+  air.alpha_rad = fs.alpha_rad;
+  air.beta_rad = fs.beta_rad;
+  air.mach = fs.mach;
+  air.qbar_Pa = fs.qbar_Pa;
+  air.rates_b_radps = Eigen::Vector3d(fs.p_radps, fs.q_radps, fs.r_radps);
+  const AeroLoads l = aerodynamic_loads(m, d, air, x.data());
+  const double qS = fs.qbar_Pa * m.wing_area_m2, ca = std::cos(fs.alpha_rad), sa = std::sin(fs.alpha_rad);
+  Coefficients c;
+  c.CL = l.force_b_N.dot(Eigen::Vector3d(sa, 0, -ca)) / qS;
+  c.CD = l.force_b_N.dot(Eigen::Vector3d(-ca, 0, -sa)) / qS;
+  c.CY = l.force_b_N.y() / qS;
+  c.Cl = l.moment_b_Nm.x() / (qS * m.span_m);
+  c.Cm = l.moment_b_Nm.y() / (qS * m.mac_m);
+  c.Cn = l.moment_b_Nm.z() / (qS * m.span_m);
+  return c;
+}
+
+// Coefficient change per radian of one servo position at the paper's trim.
+Coefficients per_rad(Control c) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  State x = t.x;
+  const double step = 1.0 * kDeg;
+  const Coefficients a = coefficients(model(), d, x);
+  x[servo_state(c)] += step;
+  const Coefficients b = coefficients(model(), d, x);
+  return {(b.CL - a.CL) / step, (b.CD - a.CD) / step, (b.CY - a.CY) / step,
+          (b.Cl - a.Cl) / step, (b.Cm - a.Cm) / step, (b.Cn - a.Cn) / step};
+}
+
+// CR-2144 FC2 stability-axis pair rotated into body axes here, independently of the model.
+double body_l(double l, double n) { return std::cos(5.7 * kDeg) * l - std::sin(5.7 * kDeg) * n; }
+double body_n(double l, double n) { return std::sin(5.7 * kDeg) * l + std::cos(5.7 * kDeg) * n; }
+
+TEST(AircraftConfig, AileronsRollAndYawWithTheirShare) {
+  const double Cl_da = body_l(0.0461, 0.0064), Cn_da = body_n(0.0461, 0.0064);
+  const struct { Control c; double sign, share; } cases[] = {
+      {Control::right_inner_aileron, -1, 0.28}, {Control::left_inner_aileron, +1, 0.28},
+      {Control::right_outer_aileron, -1, 0.72}, {Control::left_outer_aileron, +1, 0.72}};
+  for (const auto& k : cases) {
+    const Coefficients d = per_rad(k.c);
+    // Trailing edge down on the right wing lifts it: left roll (negative).
+    EXPECT_NEAR(d.Cl, k.sign * k.share * Cl_da, 1e-6) << name(k.c);
+    EXPECT_NEAR(d.Cn, k.sign * k.share * Cn_da, 1e-6) << name(k.c);
+    EXPECT_NEAR(d.Cm, 0.0, 1e-9) << name(k.c);
+  }
+  // Antisymmetric full set = CR-2144's Cl_da per rad of delta_a = left - right.
+  const double total = 0.5 * (per_rad(Control::left_inner_aileron).Cl - per_rad(Control::right_inner_aileron).Cl +
+                              per_rad(Control::left_outer_aileron).Cl - per_rad(Control::right_outer_aileron).Cl);
+  EXPECT_NEAR(total, Cl_da, 1e-6);
+}
+
+TEST(AircraftConfig, SpoilersDumpLiftAddDragAndRollTowardsTheirWing) {
+  for (std::size_t i = 0; i < 12; ++i) {
+    const Control c = static_cast<Control>(index(Control::spoiler_01) + i);
+    const Coefficients d = per_rad(c);
+    const double y = params().aero.surfaces.spoilers[i].y_m;
+    EXPECT_NEAR(d.CL, -0.027, 1e-6) << name(c);
+    EXPECT_NEAR(d.CD, 0.004, 1e-6) << name(c);
+    EXPECT_NEAR(d.Cl, 0.027 * y / model().span_m, 1e-6) << name(c);  // right panel: right wing down
+    EXPECT_GT(d.Cl * y, 0.0) << name(c);
+    EXPECT_NEAR(d.Cn, 0.004 * y / model().span_m, 1e-6) << name(c);  // drag yaws towards that wing
+  }
+}
+
+TEST(AircraftConfig, ElevatorsAndStabilizerPitchAsCr2144) {
+  double sum_CL = 0, sum_Cm = 0;
+  for (Control c : {Control::right_inner_elevator, Control::left_inner_elevator,
+                    Control::right_outer_elevator, Control::left_outer_elevator}) {
+    const Coefficients d = per_rad(c);
+    const bool inner = c == Control::right_inner_elevator || c == Control::left_inner_elevator;
+    const double share = inner ? 0.23 : 0.27;  // 46 : 54 split, halved per side
+    EXPECT_NEAR(d.CL, share * 0.338, 1e-6) << name(c);
+    EXPECT_NEAR(d.Cm, share * -1.34, 1e-6) << name(c);  // trailing edge down: nose down
+    sum_CL += d.CL;
+    sum_Cm += d.Cm;
+  }
+  EXPECT_NEAR(sum_CL, 0.338, 1e-6);
+  EXPECT_NEAR(sum_Cm, -1.34, 1e-6);
+  const Coefficients s = per_rad(Control::stabilizer);
+  EXPECT_NEAR(s.Cm, -1.34 / 0.5, 1e-6);
+  EXPECT_NEAR(s.CL, 0.338 / 0.5, 1e-6);
+}
+
+TEST(AircraftConfig, RuddersYawLeftForPositiveDeflection) {
+  const double Cn_dr = body_n(0.007, -0.109), Cl_dr = body_l(0.007, -0.109);
+  const Coefficients u = per_rad(Control::upper_rudder), l = per_rad(Control::lower_rudder);
+  EXPECT_NEAR(u.CY + l.CY, 0.175, 1e-6);
+  EXPECT_NEAR(u.Cn + l.Cn, Cn_dr, 1e-6);
+  EXPECT_LT(u.Cn, 0.0);
+  EXPECT_NEAR(u.Cl, 0.6 * Cl_dr, 1e-6);  // the upper rudder, higher, rolls more
+  EXPECT_NEAR(l.Cl, 0.4 * Cl_dr, 1e-6);
+}
+
+TEST(AircraftConfig, FlapsAndGearAddLiftAndDrag) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  const Coefficients base = coefficients(model(), d, t.x);
+  State x = t.x;
+  x[servo_state(Control::inner_flaps)] = x[servo_state(Control::outer_flaps)] = 30.0 * kDeg;
+  const Coefficients flaps30 = coefficients(model(), d, x);
+  EXPECT_GT(flaps30.CL - base.CL, 0.3);
+  EXPECT_GT(flaps30.CD - base.CD, 0.05);
+  x = t.x;
+  x[servo_state(Control::landing_gear)] = 1.0;
+  EXPECT_NEAR(coefficients(model(), d, x).CD - base.CD, 0.015, 1e-12);
+}
+
+TEST(AircraftConfig, OutboardAileronsLockedOutWithFlapsUp) {
+  const Data d = make_data(model());
+  State x = trim(model(), d, paper_condition()).x;
+  const ServoAir air{4775.0, 0.08, 0.0};
+  x[servo_state(Control::outer_flaps)] = 0.0;
+  EXPECT_EQ(servo_target(model(), d, Control::right_outer_aileron, 0.0, x.data(), 10 * kDeg, air), 0.0);
+  EXPECT_NEAR(servo_target(model(), d, Control::right_inner_aileron, 0.0, x.data(), 10 * kDeg, air), 10 * kDeg, 1e-15);
+  x[servo_state(Control::outer_flaps)] = 20.0 * kDeg;
+  EXPECT_NEAR(servo_target(model(), d, Control::right_outer_aileron, 0.0, x.data(), 10 * kDeg, air), 10 * kDeg, 1e-15);
+}
+
+TEST(AircraftConfig, DifferentialThrustYawsAndRolls) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  const FlightState fs = observe(model(), d, t.x.data());
+  State x = t.x;
+  x[servo_state(Control::engine_4)] += 0.1;
+  const PropulsionLoads a = propulsion_loads(model(), d, t.x.data(), fs.mach, fs.h_m);
+  const PropulsionLoads b = propulsion_loads(model(), d, x.data(), fs.mach, fs.h_m);
+  const double dT = b.thrust_N[3] - a.thrust_N[3];
+  EXPECT_GT(dT, 1e4);
+  const Eigen::Vector3d dM = b.moment_cg_b_Nm - a.moment_cg_b_Nm;
+  EXPECT_NEAR(dM.z(), -21.15 * std::cos(2.5 * kDeg) * dT, 1.0);  // right engine: nose left
+  EXPECT_NEAR(dM.x(), -21.15 * std::sin(2.5 * kDeg) * dT, 1.0);  // its upward component: left roll
+}
+
+// 14 CFR 33.73(b): 15 % to 95 % of rated thrust in no more than 5 s (b747-data.md §9.4 [S]).
+TEST(AircraftConfig, EngineSpoolUpMeets14Cfr3373) {
+  const Data d = make_data(model());
+  const Model& m = model();
+  const auto epr_for = [&](double fraction) {
+    return m.epr_idle + (fraction - m.idle_thrust_fraction) / (1 - m.idle_thrust_fraction) * (m.epr_max - m.epr_idle);
+  };
+  State x{};
+  x[servo_state(Control::engine_1)] = epr_for(0.15);
+  const double dt = 1e-4;
+  double t = 0;
+  while (x[servo_state(Control::engine_1)] < epr_for(0.95) && t < 10) {
+    x[servo_state(Control::engine_1)] += dt * servo_rate(m, d, Control::engine_1, t, x.data(), m.epr_max, ServoAir{});
+    t += dt;
+  }
+  std::printf("15 %% -> 95 %% rated thrust in %.2f s\n", t);
+  EXPECT_LE(t, 5.0);
+  EXPECT_GE(t, 3.0);  // a JT9D does not jump: the lag and rate limit act
+}
+
+// The paper's rudder runaway (Sec. V.C): both rudders at 50 deg/s to -25 deg, held there at
+// 92.6 m/s, pushed back as the dynamic pressure grows past the blowdown onset.
+TEST(AircraftConfig, RudderRunawayReachesTheStopAndBlowsDownWithSpeed) {
+  Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  State x = t.x;
+  FaultSpec f;
+  f.kind = FaultKind::runaway;
+  f.controls = {"upper_rudder", "lower_rudder"};
+  f.target_deg = -25.0;
+  f.rate_deg_s = 50.0;
+  activate_fault(model(), d, f, 18.0, x.data());
+  const State x_02 = rk4(model(), d, x, t.u, 18.0, 18.2, 0.001);
+  EXPECT_NEAR(x_02[servo_state(Control::upper_rudder)], -10.0 * kDeg, 0.05 * kDeg);  // 50 deg/s
+  const State x_1 = rk4(model(), d, x_02, t.u, 18.2, 19.0, 0.001);
+  EXPECT_NEAR(x_1[servo_state(Control::lower_rudder)], -25.0 * kDeg, 0.1 * kDeg);
+  EXPECT_GT(observe(model(), d, x_1.data()).r_radps, 0.0);  // negative rudder: nose right
+
+  const double qbar_fast = 0.5 * 1.1138 * 110.0 * 110.0;  // 110 m/s at 980 m
+  const ServoAir fast{qbar_fast, 0.0, 0.0};
+  const double limit = 25.0 * kDeg * 5065.0 / qbar_fast;
+  EXPECT_NEAR(servo_target(model(), d, Control::upper_rudder, 19.0, x_1.data(), 0.0, fast), -limit, 1e-12);
+  EXPECT_GT(servo_rate(model(), d, Control::upper_rudder, 19.0, x_1.data(), 0.0, fast), 0.0);
+}
+
+// El Al 1862: both right engines leave; thrust, mass, CG, inertia and the right wing change.
+TEST(AircraftConfig, RightEnginesSeparate) {
+  Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  State x = t.x;
+  FaultSpec f;
+  f.kind = FaultKind::engine_separation;
+  f.controls = {"engine_3", "engine_4"};
+  activate_fault(model(), d, f, 18.0, x.data());
+  EXPECT_NEAR(d.mass.mass_kg, 255841.0 - 10000.0, 1e-6);
+  EXPECT_NEAR(d.mass.cg_b_m.y(), -5000.0 * (12.07 + 21.15) / 245841.0, 1e-9);
+  EXPECT_NEAR(d.mass.cg_b_m.x(), -5000.0 * (8.41 - 0.74) / 245841.0, 1e-9);
+  const FlightState fs = observe(model(), d, x.data());
+  EXPECT_EQ(fs.thrust_N[2], 0.0);
+  EXPECT_EQ(fs.thrust_N[3], 0.0);
+  EXPECT_GT(fs.thrust_N[0], 1e4);
+  State xdot{};
+  derivatives(model(), d, 18.0, x.data(), t.u, Gust{}, xdot.data());
+  EXPECT_GT(xdot[kR], 0.0);  // the left engines yaw the nose right
+  EXPECT_THROW(activate_fault(model(), d, f, 19.0, x.data()), std::invalid_argument);
+  // Still trimmable on two engines with aileron and rudder, at higher EPR.
+  TrimSpec spec = paper_condition();
+  spec.lateral = LateralTrim::wings_level;
+  const TrimResult t2 = trim(model(), d, spec);
+  std::printf("two engines out: EPR %.3f, aileron %.2f deg, rudder %.2f deg, beta %.2f deg\n", t2.epr,
+              0.5 * (t2.u[Control::left_inner_aileron] - t2.u[Control::right_inner_aileron]) / kDeg,
+              t2.u[Control::upper_rudder] / kDeg, t2.beta_rad / kDeg);
+  EXPECT_GT(t2.epr, t.epr);
 }
 
 }  // namespace
