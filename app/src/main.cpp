@@ -1,8 +1,109 @@
-// b747sim: the thin command line over the b747_app library.
+// b747sim: the thin command line over the b747_app library. Exit codes: app/exit_codes.h.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/config_reader.h"
+#include "app/config_writer.h"
+#include "app/interrupt.h"
+#include "app/progress.h"
+#include "app/run.h"
+#include "app/version.h"
+
+namespace {
+
+using namespace b747::app;
+
+struct Arguments {
+  std::string scenario_path;
+  std::string log_path;
+  std::vector<std::string> overrides;
+  long long seed = -1;
+  bool quiet = false;
+};
+
+std::string default_log_path(const Scenario& s) { return s.name + ".h5"; }
+
+Scenario load(const Arguments& args) {
+  std::vector<std::string> overrides = args.overrides;
+  if (args.seed >= 0) overrides.push_back("seed=" + std::to_string(args.seed));
+  return load_config<Scenario>(args.scenario_path, overrides);
+}
+
+int fly_command(const Arguments& args) {
+  const Scenario scenario = load(args);
+  RunOptions options;
+  options.log_path = args.log_path.empty() ? default_log_path(scenario) : args.log_path;
+  options.resolved_yaml = to_yaml(scenario);
+  options.seed = scenario.seed;
+  options.show_progress = !args.quiet && stderr_is_terminal();
+  options.stop = &install_interrupt_handlers();
+  const RunSummary run = fly(scenario, options);
+  if (!args.quiet) {
+    std::printf("%s: %s, %.2f s simulated in %.3f s (%.0fx real time); log %s\n",
+                std::string(to_string(run.status)).c_str(), scenario.name.c_str(), run.end_time_s,
+                run.wall_time_s, run.wall_time_s > 0 ? run.end_time_s / run.wall_time_s : 0.0,
+                options.log_path.c_str());
+    if (run.status != RunStatus::completed) std::printf("  %s\n", run.message.c_str());
+  }
+  return to_int(run.exit_code);
+}
+
+int check_command(const Arguments& args) {
+  const Scenario scenario = load(args);
+  if (!args.quiet) std::printf("%s: valid scenario '%s'\n", args.scenario_path.c_str(), scenario.name.c_str());
+  return to_int(ExitCode::completed);
+}
+
+void add_scenario_options(CLI::App& cmd, Arguments& args) {
+  cmd.add_option("scenario", args.scenario_path, "scenario file (YAML)")->required();
+  cmd.add_option("--set", args.overrides, "override a scenario key: KEY.PATH=VALUE (repeatable)");
+  cmd.add_option("--seed", args.seed, "run seed (overrides the scenario's)")->check(CLI::NonNegativeNumber);
+  cmd.add_flag("-q,--quiet", args.quiet, "print nothing but errors");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App cli{"b747sim: fault-tolerant flight control benchmark on a nonlinear Boeing 747"};
-  CLI11_PARSE(cli, argc, argv);
-  return 0;
+  CLI::App cli{"b747sim: fault-tolerant flight control benchmark on a nonlinear Boeing 747.\n"
+               "Flies SCENARIO.yaml and writes an HDF5 log."};
+  const std::string version = std::string(b747::app::version()) + " (" + std::string(b747::app::git_commit()) + ")";
+  cli.set_version_flag("--version", "b747sim " + version);
+  cli.require_subcommand(0, 1);
+
+  Arguments fly_args, check_args;
+  add_scenario_options(cli, fly_args);
+  cli.add_option("-o,--output", fly_args.log_path, "HDF5 log to write (default: <scenario name>.h5)");
+  CLI::App* check = cli.add_subcommand("check", "validate a scenario and everything it includes, fly nothing");
+  add_scenario_options(*check, check_args);
+  // the positional of the fly command must not swallow a subcommand's name
+  cli.get_option("scenario")->required(false);
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? 0 : to_int(ExitCode::usage);
+  }
+
+  try {
+    if (check->parsed()) return check_command(check_args);
+    if (fly_args.scenario_path.empty()) {
+      std::cerr << "b747sim: no scenario given (see --help)\n";
+      return to_int(ExitCode::usage);
+    }
+    return fly_command(fly_args);
+  } catch (const ConfigError& e) {
+    std::cerr << e.what() << '\n';
+    return to_int(ExitCode::usage);
+  } catch (const b747::aircraft::TrimError& e) {
+    std::cerr << "b747sim: cannot trim at the initial condition: " << e.what() << '\n';
+    return to_int(ExitCode::usage);
+  } catch (const LogError& e) {
+    std::cerr << "b747sim: " << e.what() << '\n';
+    return to_int(ExitCode::io);
+  }
 }

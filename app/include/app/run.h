@@ -1,0 +1,36 @@
+// One run of a scenario: trim, open the log, fly the ticks, close the log with its status.
+#pragma once
+
+#include <atomic>
+#include <string>
+
+#include "app/cvode_integrator.h"
+#include "app/exit_codes.h"
+#include "app/run_log.h"
+#include "app/scenario.h"
+
+namespace b747::app {
+
+struct RunOptions {
+  std::string log_path;
+  std::string resolved_yaml;               // written into the log verbatim
+  int seed = 0;                            // the scenario's, or the command line's
+  bool show_progress = false;
+  const std::atomic<bool>* stop = nullptr; // raised by SIGINT/SIGTERM
+};
+
+struct RunSummary {
+  RunStatus status = RunStatus::failed;
+  std::string message;
+  double end_time_s = 0.0;   // simulated time reached
+  double wall_time_s = 0.0;
+  IntegratorStats integrator;
+  ExitCode exit_code = ExitCode::completed;
+};
+
+// Never throws for what happens during the flight: a divergence or an interruption is a
+// status. Throws ConfigError / aircraft::TrimError / LogError before the first tick when the
+// scenario cannot start (the caller maps them to exit codes 2 and 4).
+RunSummary fly(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace b747::app

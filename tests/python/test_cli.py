@@ -1,0 +1,112 @@
+"""The b747sim command line as a user and a campaign script meet it: exit codes, --set,
+--seed, check, the log it leaves, and SIGINT in the middle of a run."""
+import os
+import pathlib
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import h5py
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SCENARIO = str(ROOT / "scenarios" / "nominal.yaml")
+# a short flight: the paper's reference events come later than this
+SHORT = ["--set", "references=[]"]
+
+
+def b747sim():
+    path = os.environ.get("B747SIM")
+    if not path:
+        raise AssertionError("B747SIM must name the b747sim executable (ctest sets it)")
+    return path
+
+
+def run(*args, **kwargs):
+    return subprocess.run([b747sim(), *args], capture_output=True, text=True, cwd=ROOT,
+                          timeout=120, **kwargs)
+
+
+class CommandLine(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = pathlib.Path(self.tmp.name)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_version_and_help(self):
+        out = run("--version")
+        self.assertEqual(out.returncode, 0)
+        self.assertRegex(out.stdout, r"^b747sim \d+\.\d+\.\d+ \(\S+\)")
+        out = run("--help")
+        self.assertEqual(out.returncode, 0)
+        self.assertIn("check", out.stdout)
+
+    def test_usage_errors_exit_2(self):
+        self.assertEqual(run().returncode, 2)
+        self.assertEqual(run("--no-such-flag", SCENARIO).returncode, 2)
+        out = run(str(self.dir / "missing.yaml"))
+        self.assertEqual(out.returncode, 2)
+        self.assertIn("missing.yaml", out.stderr)
+
+    def test_check_validates_without_flying(self):
+        out = run("check", SCENARIO)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertEqual(list(self.dir.iterdir()), [])
+
+    def test_bad_override_is_positioned_and_exits_2(self):
+        out = run("check", SCENARIO, "--set", "duration_s=forever")
+        self.assertEqual(out.returncode, 2)
+        self.assertIn("--set duration_s", out.stderr)
+        out = run("check", SCENARIO, "--set", "no_such_key=1")
+        self.assertEqual(out.returncode, 2)
+        self.assertIn("no_such_key", out.stderr)
+
+    def test_flies_and_logs(self):
+        log = self.dir / "run.h5"
+        out = run(SCENARIO, "-o", str(log), "--set", "duration_s=5", "--seed", "7", *SHORT)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn(str(log), out.stdout)
+        with h5py.File(log, "r") as f:
+            self.assertEqual(f.attrs["status"], "completed")
+            self.assertEqual(int(f.attrs["seed"]), 7)
+            self.assertIn("duration_s: 5", f.attrs["scenario"])
+            t = f["/plant/time_s"][:]
+            self.assertEqual(len(t), 500)
+            self.assertAlmostEqual(t[-1], 4.99, places=12)
+            self.assertEqual(f["/plant/h_m"].attrs["units"], "m")
+
+    def test_same_seed_same_log_bytes(self):
+        logs = [self.dir / "a.h5", self.dir / "b.h5"]
+        for log in logs:
+            time.sleep(1.1)  # so that anything stamped with wall-clock seconds would differ
+            out = run(SCENARIO, "-o", str(log), "--set", "duration_s=3", "-q", *SHORT)
+            self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertEqual(logs[0].read_bytes(), logs[1].read_bytes())
+
+    def test_unwritable_log_exits_4(self):
+        out = run(SCENARIO, "-o", str(self.dir / "no" / "such" / "dir" / "x.h5"), "--set", "duration_s=1", *SHORT)
+        self.assertEqual(out.returncode, 4, out.stderr)
+
+    def test_sigint_leaves_a_readable_interrupted_log(self):
+        log = self.dir / "long.h5"
+        proc = subprocess.Popen([b747sim(), SCENARIO, "-o", str(log), "--set", "duration_s=100000", "-q"],
+                                cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        deadline = time.time() + 60
+        while not log.exists() and time.time() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.5)
+        proc.send_signal(signal.SIGINT)
+        proc.communicate(timeout=60)
+        self.assertEqual(proc.returncode, 130)
+        with h5py.File(log, "r") as f:
+            self.assertEqual(f.attrs["status"], "interrupted")
+            n = len(f["/plant/time_s"])
+            self.assertGreater(n, 0)
+            self.assertEqual(len(f["/plant/h_m"]), n)
+
+
+if __name__ == "__main__":
+    unittest.main()
