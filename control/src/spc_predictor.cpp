@@ -1,0 +1,249 @@
+#include "control/spc_predictor.h"
+
+#include <Eigen/Householder>
+#include <Eigen/Jacobi>
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace b747::control {
+
+namespace {
+
+void require(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+}  // namespace
+
+SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& params)
+    : m_(num_inputs),
+      l_(num_outputs),
+      p_(params.past_horizon),
+      np_(params.prediction_horizon),
+      q_(num_inputs + num_outputs),
+      nr_(params.past_horizon * (num_inputs + num_outputs) + (params.estimate_offset ? 1 : 0)),
+      n_(nr_ + num_outputs),
+      params_(params) {
+  require(m_ >= 1 && l_ >= 1, "SpcPredictor: need at least one input and one output");
+  require(p_ >= 1 && np_ >= 1, "SpcPredictor: past and prediction horizons must be >= 1");
+  require(params.forgetting > 0.0 && params.forgetting <= 1.0, "SpcPredictor: forgetting in (0, 1]");
+  require(params.prior_floor >= 0.0 && params.ridge >= 0.0, "SpcPredictor: floors must be >= 0");
+  require(params.growth_ratio_max >= 1.0, "SpcPredictor: growth_ratio_max must be >= 1");
+  W_.setZero(n_, n_ + 1);
+  R0_.setZero(n_, n_);
+  xiT_.setZero(nr_, l_);
+  xi_.setZero(l_, nr_);
+  theta_y_.setZero(l_, p_ * l_);
+  h_work_.setZero((np_ + p_) * l_, m_);
+  markov_candidate_.setZero(np_ * l_, m_);
+  markov_.setZero(np_ * l_, m_);
+  fr_.setZero((p_ + np_) * q_);
+  solve_work_.setZero(l_);
+}
+
+void SpcPredictor::initialise(const Eigen::Ref<const Eigen::MatrixXd>& u,
+                              const Eigen::Ref<const Eigen::MatrixXd>& y) {
+  require(u.rows() == m_ && y.rows() == l_ && u.cols() == y.cols(),
+          "SpcPredictor::initialise: u is m × N and y is l × N");
+  const Eigen::Index j = u.cols() - p_;
+  require(j >= n_, "SpcPredictor::initialise: need j = N − p >= factor_size() columns");
+  // Rows of Mᵀ are the data columns φ_k, k = p … p+j−1 (eqs. 6-7); M = R Q ⇔ Mᵀ = Qᵀ Rᵀ.
+  Eigen::MatrixXd Mt(j, n_);
+  for (Eigen::Index k = 0; k < j; ++k) {
+    for (int s = 0; s < p_; ++s) {
+      Mt.row(k).segment(s * q_, m_) = u.col(k + s).transpose();
+      Mt.row(k).segment(s * q_ + m_, l_) = y.col(k + s).transpose();
+    }
+    if (params_.estimate_offset) Mt(k, nr_ - 1) = 1.0;
+    Mt.row(k).tail(l_) = y.col(k + p_).transpose();
+  }
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(Mt);
+  Eigen::MatrixXd R = qr.matrixQR().topRows(n_).triangularView<Eigen::Upper>().transpose();
+  initialise_from_factor(R, static_cast<double>(j));
+}
+
+void SpcPredictor::initialise_from_factor(const Eigen::Ref<const Eigen::MatrixXd>& R,
+                                          double effective_samples) {
+  require(R.rows() == n_ && R.cols() == n_, "SpcPredictor: factor must be factor_size() square");
+  require(effective_samples > 0.0, "SpcPredictor: effective_samples must be > 0");
+  W_.leftCols(n_) = R.triangularView<Eigen::Lower>();
+  W_.col(n_).setZero();
+  // Column signs are free (R Q = (R S)(S Q) for a diagonal S = ±1); keep the diagonal ≥ 0.
+  for (int c = 0; c < n_; ++c)
+    if (W_(c, c) < 0.0) W_.col(c) *= -1.0;
+  R0_ = W_.leftCols(n_);
+  n_eff_ = effective_samples;
+  prior_index_ = 0;
+  ridge_index_ = 0;
+  initialised_ = true;
+  fit(true);
+}
+
+void SpcPredictor::set_prior_factor(const Eigen::Ref<const Eigen::MatrixXd>& R0) {
+  require(R0.rows() == n_ && R0.cols() == n_, "SpcPredictor: prior factor must be n × n");
+  R0_ = R0.triangularView<Eigen::Lower>();
+}
+
+void SpcPredictor::build_column(const Eigen::Ref<const Eigen::VectorXd>& past_window,
+                                const Eigen::Ref<const Eigen::VectorXd>& y) {
+  auto phi = W_.col(n_);
+  phi.head(p_ * q_) = past_window;
+  if (params_.estimate_offset) phi(nr_ - 1) = 1.0;
+  phi.tail(l_) = y;
+}
+
+// [scale·R | x] Ω = [R⁺ | 0]: rotation j mixes column j with x to zero x_j. R is lower
+// triangular and x_i = 0 for i < first, so rotation j only touches rows j … n−1.
+void SpcPredictor::sweep(int first, double scale) {
+  for (int j = first; j < n_; ++j) {
+    auto rows = W_.bottomRows(n_ - j);
+    if (scale != 1.0) rows.col(j) *= scale;
+    const double b = W_(j, n_);
+    if (b == 0.0) continue;
+    Eigen::JacobiRotation<double> G;
+    G.makeGivens(W_(j, j), b);  // [R_jj b] G = [r 0] with r ≥ 0
+    rows.applyOnTheRight(j, n_, G);
+    W_(j, n_) = 0.0;
+  }
+}
+
+void SpcPredictor::fold_prior() {
+  const int i = prior_index_;
+  prior_index_ = (prior_index_ + 1) % n_;
+  const double w = std::sqrt(params_.prior_floor * (1.0 - params_.forgetting) * n_);
+  if (w == 0.0) return;
+  auto x = W_.col(n_);
+  x.head(i).setZero();
+  x.tail(n_ - i) = w * R0_.col(i).tail(n_ - i);
+  sweep(i, 1.0);
+  ++floor_folds_;
+}
+
+void SpcPredictor::fold_ridge() {
+  const int i = ridge_index_;
+  ridge_index_ = (ridge_index_ + 1) % nr_;
+  const double w = std::sqrt(params_.ridge * (1.0 - params_.forgetting) * nr_);
+  if (w == 0.0) return;
+  W_.col(n_).setZero();
+  W_(i, n_) = w;
+  sweep(i, 1.0);
+  ++ridge_folds_;
+}
+
+void SpcPredictor::absorb(const Eigen::Ref<const Eigen::VectorXd>& past_window,
+                          const Eigen::Ref<const Eigen::VectorXd>& y) {
+  if (!initialised_) throw std::logic_error("SpcPredictor::absorb before initialise");
+  require(past_window.size() == p_ * q_ && y.size() == l_, "SpcPredictor::absorb: sizes");
+  build_column(past_window, y);
+  sweep(0, std::sqrt(params_.forgetting));
+  n_eff_ = params_.forgetting * n_eff_ + 1.0;
+  if (params_.prior_floor > 0.0) fold_prior();
+  if (params_.ridge > 0.0) fold_ridge();
+}
+
+// Ξ₀ R11 = R21 ⇔ R11ᵀ Ξ₀ᵀ = R21ᵀ: back substitution on the upper-triangular R11ᵀ, whose rows
+// are the (contiguous) columns of R11. No inverse is formed.
+void SpcPredictor::solve_xi() {
+  for (int k = nr_ - 1; k >= 0; --k) {
+    const int tail = nr_ - 1 - k;
+    const auto r11_col = W_.col(k).segment(k + 1, tail);
+    const double pivot = W_(k, k);
+    for (int o = 0; o < l_; ++o) {
+      const double s = W_(nr_ + o, k) - r11_col.dot(xiT_.col(o).segment(k + 1, tail));
+      xiT_(k, o) = s / pivot;
+    }
+  }
+}
+
+// h_d = Θᵘ_d + Σ_{τ=1..p} Θʸ_τ h_{d−τ} (h_{≤0} = 0, Θᵘ_d = 0 for d > p). Storing h_d at block
+// N_p − d makes [h_{d−1}; …; h_{d−p}] one contiguous block, so each h_d is one product.
+void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
+  // Lag τ multiplies block p − τ of w_p (oldest first); Θʸ_τ are its last l columns.
+  for (int tau = 1; tau <= p_; ++tau)
+    theta_y_.middleCols((tau - 1) * l_, l_) =
+        xiT.middleRows((p_ - tau) * q_ + m_, l_).transpose();
+  for (int d = 1; d <= np_; ++d) {
+    auto h = h_work_.middleRows((np_ - d) * l_, l_);
+    h.noalias() = theta_y_ * h_work_.middleRows((np_ - d + 1) * l_, p_ * l_);
+    if (d <= p_) h += xiT.middleRows((p_ - d) * q_, m_).transpose();
+    markov_candidate_.middleRows((d - 1) * l_, l_) = h;
+  }
+}
+
+void SpcPredictor::refresh_diag_health() {
+  const auto d = W_.leftCols(nr_).diagonal().head(nr_).cwiseAbs();
+  min_diag_ = d.minCoeff();
+  const double max_diag = d.maxCoeff();
+  cond_estimate_ = min_diag_ > 0.0 ? max_diag / min_diag_ : std::numeric_limits<double>::infinity();
+}
+
+bool SpcPredictor::refit() { return fit(false); }
+
+bool SpcPredictor::fit(bool initial) {
+  if (!initialised_) throw std::logic_error("SpcPredictor::refit before initialise");
+  refresh_diag_health();
+  solve_xi();
+  bool finite = xiT_.allFinite();
+  if (finite) {
+    markov_from(xiT_);
+    finite = markov_candidate_.allFinite();
+  }
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  growth_ratio_ = inf;
+  if (finite) {
+    double early = 0.0, late = 0.0;
+    for (int d = 1; d <= np_; ++d) {
+      const double norm = markov_candidate_.middleRows((d - 1) * l_, l_).norm();
+      double& half = 2 * d <= np_ ? early : late;
+      half = std::max(half, norm);
+    }
+    growth_ratio_ = late == 0.0 ? 0.0 : early == 0.0 ? inf : late / early;
+  }
+  if (initial && !finite) throw std::runtime_error("SpcPredictor: initial factor gives a non-finite Ξ₀");
+  // The initial fit has no predecessor to fall back on, so only finiteness is required of it.
+  const bool grows = params_.growth_guard && growth_ratio_ > params_.growth_ratio_max;
+  if (!finite || (grows && !initial)) {
+    ++rejected_;
+    return false;
+  }
+  xi_ = xiT_.transpose();
+  markov_ = markov_candidate_;
+  return true;
+}
+
+void SpcPredictor::predict_one(const Eigen::Ref<const Eigen::VectorXd>& past_window,
+                               Eigen::Ref<Eigen::VectorXd> y_hat) const {
+  y_hat.noalias() = xi_.leftCols(p_ * q_) * past_window;
+  if (params_.estimate_offset) y_hat += xi_.col(nr_ - 1);
+}
+
+void SpcPredictor::free_response(const Eigen::Ref<const Eigen::VectorXd>& window,
+                                 Eigen::Ref<Eigen::VectorXd> y_free) {
+  require(window.size() == p_ * q_ && y_free.size() == np_ * l_, "SpcPredictor::free_response: sizes");
+  fr_.head(p_ * q_) = window;
+  fr_.tail(np_ * q_).setZero();
+  fr_.segment((p_ - 1) * q_, m_).setZero();  // u_t is a decision variable
+  for (int r = 1; r <= np_; ++r) {
+    auto y_next = fr_.segment((p_ - 1 + r) * q_ + m_, l_);
+    y_next.noalias() = xi_.leftCols(p_ * q_) * fr_.segment((r - 1) * q_, p_ * q_);
+    if (params_.estimate_offset) y_next += xi_.col(nr_ - 1);
+    y_free.segment((r - 1) * l_, l_) = y_next;
+  }
+}
+
+double SpcPredictor::normalised_innovation(const Eigen::Ref<const Eigen::VectorXd>& e) {
+  // Σ̂⁻¹ = N_eff (R22 R22ᵀ)⁻¹, so eᵀ Σ̂⁻¹ e = N_eff ‖R22⁻¹ e‖².
+  solve_work_ = e;
+  W_.block(nr_, nr_, l_, l_).triangularView<Eigen::Lower>().solveInPlace(solve_work_);
+  return n_eff_ * solve_work_.squaredNorm() / l_;
+}
+
+void SpcPredictor::input_effect(Eigen::Ref<Eigen::VectorXd> effect) const {
+  require(effect.size() == m_, "SpcPredictor::input_effect: size m");
+  effect = markov_.colwise().norm().transpose();
+}
+
+}  // namespace b747::control
