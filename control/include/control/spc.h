@@ -1,0 +1,141 @@
+// Subspace predictive control (paper Sec. III): the closed-loop predictor of SpcPredictor and
+// the constrained predictive control law of eqs. 18-30, solved by DenseQp every sample.
+//
+// A general library: m inputs u, l outputs y, references r; it knows nothing of aircraft. It
+// works in scaled deviations from the user's operating point (SpcOperatingPoint); step() takes
+// and returns physical values. One instance is one input set (the app switches modes by holding
+// several instances).
+//
+// Timing per step(y_t, r): (1) a-priori innovation y_t − ŷ_{t|t−1}; (2) eq. 17 update with
+// [w_p(t); y_t] (after p real samples); (3) free response and Markov parameters; (4) QP of
+// eqs. 23-30 with soft output bounds; (5) u_t = first move. D = 0: u_t acts on y_{t+1} on.
+// Everything is sized at construction; step() does not allocate.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "control/qp.h"
+#include "control/spc_params.h"
+#include "control/spc_predictor.h"
+
+namespace b747::control {
+
+enum class SpcStatus {
+  solved,             // QP solved, u_t is its first move
+  held_last_input,    // QP did not solve: u_{t−1} held (clamped into the reachable bounds)
+};
+
+const char* to_string(SpcStatus status);
+
+struct SpcStepReport {
+  SpcStatus status = SpcStatus::solved;
+  QpStatus qp_status = QpStatus::solved;
+  int qp_iterations = 0;
+  bool predictor_updated = false;   // eq. 17 ran this step
+  bool predictor_rejected = false;  // the new Ξ₀ failed a guard; the last accepted one is used
+  bool limits_relaxed = false;      // u bounds widened to what the rate limits can reach
+  double slack = 0.0;               // output-constraint slack ε (scaled units)
+};
+
+// Health signals for logging (read-only; sized at construction).
+struct SpcHealth {
+  Eigen::VectorXd innovation;       // a-priori y_t − ŷ_{t|t−1}, scaled units (l)
+  double innovation_normalised = 0; // eᵀ Σ̂⁻¹ e / l, Σ̂ = R22R22ᵀ/N_eff (≈ 1 when consistent)
+  double min_diag_r11 = 0;
+  double cond_estimate_r11 = 0;     // max|R11_ii| / min|R11_ii|
+  double growth_ratio = 0;          // of the latest candidate Ξ₀
+  double effective_samples = 0;     // N_eff = Σ λ^k
+  Eigen::VectorXd input_effect;     // per input: ‖Markov column‖ over the horizon, scaled (m)
+  Eigen::VectorXd limit_fraction;   // per input: EW fraction of steps on a u bound (m)
+  long steps = 0;
+  long updates = 0;
+  long rejected_predictors = 0;
+  long floor_folds = 0;
+  long ridge_folds = 0;
+  long relaxed_limits = 0;
+  long qp_failures = 0;
+};
+
+class Spc {
+ public:
+  Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOperatingPoint& op,
+      QpSettings qp_settings = {});
+
+  // Batch factor (eq. 11) from physical data u (m × (j+p)), y (l × (j+p)), columns = samples.
+  void initialise(const Eigen::Ref<const Eigen::MatrixXd>& u, const Eigen::Ref<const Eigen::MatrixXd>& y);
+  // From a factor in scaled units (n × n lower triangular) and its effective sample count.
+  void initialise_from_factor(const Eigen::Ref<const Eigen::MatrixXd>& R, double effective_samples);
+
+  // Past window at the operating point; updates start after p real samples. Last input = u0.
+  void reset();
+  // Past window from p physical samples (columns oldest first); updates start at once.
+  void reset(const Eigen::Ref<const Eigen::MatrixXd>& u_past, const Eigen::Ref<const Eigen::MatrixXd>& y_past);
+
+  // Physical limits. Input bounds and per-sample rate limits (rate_min ≤ 0 ≤ rate_max) are
+  // hard; output bounds are soft (±inf = none). Settable at run time (e.g. after a fault).
+  void set_input_limits(const Eigen::Ref<const Eigen::VectorXd>& u_min, const Eigen::Ref<const Eigen::VectorXd>& u_max,
+                        const Eigen::Ref<const Eigen::VectorXd>& rate_min,
+                        const Eigen::Ref<const Eigen::VectorXd>& rate_max);
+  void set_output_limits(const Eigen::Ref<const Eigen::VectorXd>& y_min, const Eigen::Ref<const Eigen::VectorXd>& y_max);
+
+  // One sample: measured y_t (physical) and the reference, either held (l) or previewed
+  // (l × N_p, column r−1 = r_{t+r}). Returns u_t (physical).
+  const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::VectorXd>& y_meas, const Eigen::Ref<const Eigen::VectorXd>& r);
+  const Eigen::VectorXd& step_preview(const Eigen::Ref<const Eigen::VectorXd>& y_meas,
+                                      const Eigen::Ref<const Eigen::MatrixXd>& r_future);
+  // Learn without controlling: y_t measured, u_t the input applied next (physical).
+  void observe(const Eigen::Ref<const Eigen::VectorXd>& y_meas, const Eigen::Ref<const Eigen::VectorXd>& u_applied);
+  // If the applied u_{t−1} differed from the last output (e.g. another instance was in
+  // control), say so before the next step().
+  void set_applied_input(const Eigen::Ref<const Eigen::VectorXd>& u_applied);
+
+  const Eigen::VectorXd& input() const { return u_phys_; }
+  const SpcStepReport& report() const { return report_; }
+  const SpcHealth& health() const { return health_; }
+  const SpcPredictor& predictor() const { return predictor_; }
+  SpcPredictor& predictor() { return predictor_; }
+  const SpcParams& params() const { return params_; }
+  // Predicted outputs of the last plan, ŷ_{t+1..t+N_p} (physical, step-major N_p·l).
+  const Eigen::VectorXd& predicted_outputs() const { return y_plan_phys_; }
+
+ private:
+  const Eigen::VectorXd& run_step(const Eigen::Ref<const Eigen::VectorXd>& y_meas);
+  void learn(const Eigen::Ref<const Eigen::VectorXd>& y_scaled);
+  void plan();
+  void build_prediction_matrix();
+  void build_qp();
+  void bound_moves();
+  void push_sample(const Eigen::Ref<const Eigen::VectorXd>& u_scaled, const Eigen::Ref<const Eigen::VectorXd>& y_scaled);
+  void note_limit_usage();
+
+  int m_, l_, p_, np_, nc_, q_;
+  SpcParams params_;
+  SpcPredictor predictor_;
+  DenseQp qp_;
+
+  // scaling
+  Eigen::VectorXd u0_, su_, y0_, sy_;
+  // scaled limits
+  Eigen::VectorXd u_min_, u_max_, du_min_, du_max_, y_min_, y_max_;
+  // scaled weights
+  Eigen::VectorXd q_w_, sqrt_q_w_, r_w_, rd_w_;
+  Eigen::VectorXi weighted_outputs_;
+
+  // past: hist_ = w_p(t) = [z_{t−p}; …; z_{t−1}]
+  Eigen::VectorXd hist_, window_, y_s_, u_prev_, y_hat_;
+  int real_samples_ = 0;
+
+  // QP data: x = [ū (N_c·m); ε]
+  Eigen::VectorXd y_free_, r_s_;
+  Eigen::MatrixXd G_;            // (N_p·l) × (N_c·m): ŷ = y_free + G ū
+  Eigen::MatrixXd G_w_;          // √Q-weighted rows of weighted outputs
+  Eigen::VectorXd e_w_;          // √Q (y_free − r) on weighted outputs
+  Eigen::MatrixXd H_, H_const_, A_;
+  Eigen::VectorXd g_, b_, lo_, hi_;
+
+  Eigen::VectorXd u_s_, u_phys_, y_plan_phys_;
+  SpcStepReport report_;
+  SpcHealth health_;
+};
+
+}  // namespace b747::control

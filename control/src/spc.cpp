@@ -1,0 +1,394 @@
+#include "control/spc.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace b747::control {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// An input within this distance (scaled units) of a bound counts as "on the limit".
+constexpr double kOnLimitTolerance = 1e-6;
+
+void require(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+Eigen::VectorXd to_vector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+}  // namespace
+
+const char* to_string(SpcStatus status) {
+  switch (status) {
+    case SpcStatus::solved: return "solved";
+    case SpcStatus::held_last_input: return "held_last_input";
+  }
+  return "unknown";
+}
+
+Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOperatingPoint& op,
+         QpSettings qp_settings)
+    : m_(num_inputs),
+      l_(num_outputs),
+      p_(params.past_horizon),
+      np_(params.prediction_horizon),
+      nc_(params.control_horizon),
+      q_(num_inputs + num_outputs),
+      params_(params),
+      predictor_(num_inputs, num_outputs, params),
+      qp_(params.control_horizon * num_inputs + 1,
+          4 * params.control_horizon * num_inputs + 2 * params.prediction_horizon * num_outputs + 1,
+          qp_settings) {
+  require(nc_ >= 1 && nc_ <= np_, "Spc: need 1 <= control_horizon <= prediction_horizon");
+  require(op.u0.size() == static_cast<size_t>(m_) && op.u_scale.size() == static_cast<size_t>(m_) &&
+              op.y0.size() == static_cast<size_t>(l_) && op.y_scale.size() == static_cast<size_t>(l_),
+          "Spc: operating point sizes must be m (u0, u_scale) and l (y0, y_scale)");
+  require(params.output_weight.size() == static_cast<size_t>(l_) &&
+              params.input_weight.size() == static_cast<size_t>(m_) &&
+              params.input_rate_weight.size() == static_cast<size_t>(m_),
+          "Spc: weights must have l (output) and m (input, input rate) entries");
+  require(params.slack_linear_weight >= 0.0 && params.slack_quadratic_weight > 0.0,
+          "Spc: slack weights: linear >= 0, quadratic > 0");
+  u0_ = to_vector(op.u0);
+  su_ = to_vector(op.u_scale);
+  y0_ = to_vector(op.y0);
+  sy_ = to_vector(op.y_scale);
+  require((su_.array() > 0.0).all() && (sy_.array() > 0.0).all(), "Spc: scales must be > 0");
+
+  // Weights per scaled unit: (s·x̃)ᵀ W (s·x̃) = x̃ᵀ (s² W) x̃.
+  q_w_ = to_vector(params.output_weight).cwiseProduct(sy_.cwiseAbs2());
+  r_w_ = to_vector(params.input_weight).cwiseProduct(su_.cwiseAbs2());
+  rd_w_ = to_vector(params.input_rate_weight).cwiseProduct(su_.cwiseAbs2());
+  require((q_w_.array() >= 0.0).all() && (r_w_.array() >= 0.0).all() && (rd_w_.array() >= 0.0).all(),
+          "Spc: weights must be >= 0");
+  sqrt_q_w_ = q_w_.cwiseSqrt();
+  const int lw = static_cast<int>((q_w_.array() > 0.0).count());
+  weighted_outputs_.resize(lw);
+  for (int o = 0, k = 0; o < l_; ++o)
+    if (q_w_(o) > 0.0) weighted_outputs_(k++) = o;
+
+  const int nu = nc_ * m_, nx = nu + 1;
+  const int rows = 4 * nu + 2 * np_ * l_ + 1;
+  u_min_ = Eigen::VectorXd::Constant(m_, -kInf);
+  u_max_ = Eigen::VectorXd::Constant(m_, kInf);
+  du_min_ = Eigen::VectorXd::Constant(m_, -kInf);
+  du_max_ = Eigen::VectorXd::Constant(m_, kInf);
+  y_min_ = Eigen::VectorXd::Constant(l_, -kInf);
+  y_max_ = Eigen::VectorXd::Constant(l_, kInf);
+
+  hist_.setZero(p_ * q_);
+  window_.setZero(p_ * q_);
+  y_s_.setZero(l_);
+  u_prev_.setZero(m_);
+  y_hat_.setZero(l_);
+  y_free_.setZero(np_ * l_);
+  r_s_.setZero(np_ * l_);
+  G_.setZero(np_ * l_, nu);
+  G_w_.setZero(np_ * lw, nu);
+  e_w_.setZero(np_ * lw);
+  g_.setZero(nx);
+  b_.setZero(rows);
+  lo_.setZero(nu);
+  hi_.setZero(nu);
+  u_s_.setZero(m_);
+  u_phys_ = u0_;
+  y_plan_phys_.setZero(np_ * l_);
+
+  // Constant part of the Hessian: R on the N_c moves, S_Δᵀ R^Δ S_Δ (block tridiagonal), ρ₂.
+  H_const_.setZero(nx, nx);
+  for (int k = 0; k < nc_; ++k) {
+    for (int i = 0; i < m_; ++i) {
+      const int a = k * m_ + i;
+      H_const_(a, a) = r_w_(i) + (k + 1 < nc_ ? 2.0 : 1.0) * rd_w_(i);
+      if (k + 1 < nc_) {
+        H_const_(a + m_, a) = -rd_w_(i);
+        H_const_(a, a + m_) = -rd_w_(i);
+      }
+    }
+  }
+  H_const_(nu, nu) = params.slack_quadratic_weight;
+  H_ = H_const_;
+
+  // Rows (eqs. 27-28): u ≤ hi, −u ≤ −lo, S_Δū ≤ Δu_max + E u_prev, −S_Δū ≤ −Δu_min − E u_prev,
+  // [G −1] ≤ y_max − y_free, [−G −1] ≤ −y_min + y_free, −ε ≤ 0. Only the output rows change.
+  A_.setZero(rows, nx);
+  A_.block(0, 0, nu, nu).setIdentity();
+  A_.block(nu, 0, nu, nu) = -Eigen::MatrixXd::Identity(nu, nu);
+  for (int a = 0; a < nu; ++a) {
+    A_(2 * nu + a, a) = 1.0;
+    A_(3 * nu + a, a) = -1.0;
+    if (a >= m_) {
+      A_(2 * nu + a, a - m_) = -1.0;
+      A_(3 * nu + a, a - m_) = 1.0;
+    }
+  }
+  A_(rows - 1, nu) = -1.0;
+  b_.setConstant(kInf);
+  b_(rows - 1) = 0.0;
+
+  health_.innovation.setZero(l_);
+  health_.input_effect.setZero(m_);
+  health_.limit_fraction.setZero(m_);
+}
+
+void Spc::initialise(const Eigen::Ref<const Eigen::MatrixXd>& u, const Eigen::Ref<const Eigen::MatrixXd>& y) {
+  require(u.rows() == m_ && y.rows() == l_ && u.cols() == y.cols(), "Spc::initialise: u is m × N, y is l × N");
+  const Eigen::MatrixXd u_scaled = (u.colwise() - u0_).array().colwise() / su_.array();
+  const Eigen::MatrixXd y_scaled = (y.colwise() - y0_).array().colwise() / sy_.array();
+  predictor_.initialise(u_scaled, y_scaled);
+  reset();
+}
+
+void Spc::initialise_from_factor(const Eigen::Ref<const Eigen::MatrixXd>& R, double effective_samples) {
+  predictor_.initialise_from_factor(R, effective_samples);
+  reset();
+}
+
+void Spc::reset() {
+  hist_.setZero();
+  u_prev_.setZero();
+  u_s_.setZero();
+  u_phys_ = u0_;
+  real_samples_ = 0;
+  qp_.clear_warm_start();
+}
+
+void Spc::reset(const Eigen::Ref<const Eigen::MatrixXd>& u_past, const Eigen::Ref<const Eigen::MatrixXd>& y_past) {
+  require(u_past.rows() == m_ && y_past.rows() == l_ && u_past.cols() == p_ && y_past.cols() == p_,
+          "Spc::reset: u_past is m × p, y_past is l × p");
+  reset();
+  for (int s = 0; s < p_; ++s) {
+    hist_.segment(s * q_, m_) = (u_past.col(s) - u0_).cwiseQuotient(su_);
+    hist_.segment(s * q_ + m_, l_) = (y_past.col(s) - y0_).cwiseQuotient(sy_);
+  }
+  u_prev_ = hist_.segment((p_ - 1) * q_, m_);
+  u_s_ = u_prev_;
+  u_phys_ = u_past.col(p_ - 1);
+  real_samples_ = p_;
+}
+
+void Spc::set_input_limits(const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                           const Eigen::Ref<const Eigen::VectorXd>& u_max,
+                           const Eigen::Ref<const Eigen::VectorXd>& rate_min,
+                           const Eigen::Ref<const Eigen::VectorXd>& rate_max) {
+  require(u_min.size() == m_ && u_max.size() == m_ && rate_min.size() == m_ && rate_max.size() == m_,
+          "Spc::set_input_limits: sizes m");
+  require((u_min.array() <= u_max.array()).all(), "Spc::set_input_limits: u_min <= u_max");
+  require((rate_min.array() <= 0.0).all() && (rate_max.array() >= 0.0).all(),
+          "Spc::set_input_limits: rate_min <= 0 <= rate_max (holding must be allowed)");
+  u_min_ = (u_min - u0_).cwiseQuotient(su_);
+  u_max_ = (u_max - u0_).cwiseQuotient(su_);
+  du_min_ = rate_min.cwiseQuotient(su_);
+  du_max_ = rate_max.cwiseQuotient(su_);
+}
+
+void Spc::set_output_limits(const Eigen::Ref<const Eigen::VectorXd>& y_min,
+                            const Eigen::Ref<const Eigen::VectorXd>& y_max) {
+  require(y_min.size() == l_ && y_max.size() == l_, "Spc::set_output_limits: sizes l");
+  require((y_min.array() <= y_max.array()).all(), "Spc::set_output_limits: y_min <= y_max");
+  y_min_ = (y_min - y0_).cwiseQuotient(sy_);
+  y_max_ = (y_max - y0_).cwiseQuotient(sy_);
+  // Rows of unbounded outputs stay zero with b = +inf (inactive).
+  const int nu = nc_ * m_;
+  for (int r = 0; r < np_; ++r)
+    for (int o = 0; o < l_; ++o) {
+      A_.row(4 * nu + r * l_ + o).setZero();
+      A_.row(4 * nu + np_ * l_ + r * l_ + o).setZero();
+      b_(4 * nu + r * l_ + o) = kInf;
+      b_(4 * nu + np_ * l_ + r * l_ + o) = kInf;
+    }
+}
+
+void Spc::set_applied_input(const Eigen::Ref<const Eigen::VectorXd>& u_applied) {
+  require(u_applied.size() == m_, "Spc::set_applied_input: size m");
+  u_prev_ = (u_applied - u0_).cwiseQuotient(su_);
+  hist_.segment((p_ - 1) * q_, m_) = u_prev_;
+}
+
+void Spc::learn(const Eigen::Ref<const Eigen::VectorXd>& y_scaled) {
+  report_.predictor_updated = false;
+  report_.predictor_rejected = false;
+  if (real_samples_ >= p_) {
+    predictor_.predict_one(hist_, y_hat_);
+    health_.innovation = y_scaled - y_hat_;
+    health_.innovation_normalised = predictor_.normalised_innovation(health_.innovation);
+    report_.predictor_updated = true;
+    report_.predictor_rejected = !predictor_.update(hist_, y_scaled);
+    ++health_.updates;
+  }
+  health_.min_diag_r11 = predictor_.min_diag_r11();
+  health_.cond_estimate_r11 = predictor_.cond_estimate_r11();
+  health_.growth_ratio = predictor_.growth_ratio();
+  health_.effective_samples = predictor_.effective_samples();
+  health_.rejected_predictors = predictor_.rejected_count();
+  health_.floor_folds = predictor_.floor_folds();
+  health_.ridge_folds = predictor_.ridge_folds();
+  predictor_.input_effect(health_.input_effect);
+}
+
+void Spc::push_sample(const Eigen::Ref<const Eigen::VectorXd>& u_scaled,
+                      const Eigen::Ref<const Eigen::VectorXd>& y_scaled) {
+  double* data = hist_.data();
+  std::copy(data + q_, data + p_ * q_, data);  // shift left by one sample (forward copy)
+  hist_.segment((p_ - 1) * q_, m_) = u_scaled;
+  hist_.segment((p_ - 1) * q_ + m_, l_) = y_scaled;
+  u_prev_ = u_scaled;
+  real_samples_ = std::min(real_samples_ + 1, p_);
+}
+
+// ŷ = y_free + G ū with u_{t+s} = ū_{min(s, N_c−1)} (eq. 21): block (r, j) is h_{r−j} for the free
+// moves j < N_c − 1 and the step response Σ_{d=1}^{r−N_c+1} h_d for the held last move.
+void Spc::build_prediction_matrix() {
+  const Eigen::MatrixXd& h = predictor_.markov();
+  for (int j = 0; j + 1 < nc_; ++j)
+    for (int r = j + 1; r <= np_; ++r)
+      G_.block((r - 1) * l_, j * m_, l_, m_) = h.middleRows((r - j - 1) * l_, l_);
+  const int last = (nc_ - 1) * m_;
+  for (int r = nc_; r <= np_; ++r) {
+    auto block = G_.block((r - 1) * l_, last, l_, m_);
+    block = h.middleRows((r - nc_) * l_, l_);
+    if (r > nc_) block += G_.block((r - 2) * l_, last, l_, m_);
+  }
+}
+
+// The u box for each move, widened where the rate limits cannot reach it from u_{t−1} (a fault
+// may shrink the box around an input that is outside it): the move then goes toward the box as
+// fast as the rate allows. This keeps the hard part of the QP feasible at O(N_c·m) cost.
+void Spc::bound_moves() {
+  report_.limits_relaxed = false;
+  for (int k = 0; k < nc_; ++k)
+    for (int i = 0; i < m_; ++i) {
+      const double reach_lo = u_prev_(i) + (k + 1) * du_min_(i);
+      const double reach_hi = u_prev_(i) + (k + 1) * du_max_(i);
+      const double lo = std::min(u_min_(i), reach_hi);
+      const double hi = std::max(u_max_(i), reach_lo);
+      if (lo < u_min_(i) || hi > u_max_(i)) report_.limits_relaxed = true;
+      lo_(k * m_ + i) = lo;
+      hi_(k * m_ + i) = hi;
+    }
+  if (report_.limits_relaxed) ++health_.relaxed_limits;
+}
+
+void Spc::build_qp() {
+  const int nu = nc_ * m_, lw = static_cast<int>(weighted_outputs_.size());
+  build_prediction_matrix();
+  for (int r = 0; r < np_; ++r)
+    for (int k = 0; k < lw; ++k) {
+      const int o = weighted_outputs_(k);
+      G_w_.row(r * lw + k) = sqrt_q_w_(o) * G_.row(r * l_ + o);
+      e_w_(r * lw + k) = sqrt_q_w_(o) * (y_free_(r * l_ + o) - r_s_(r * l_ + o));
+    }
+  // eq. 23 in ½xᵀHx + gᵀx form; DenseQp reads the lower triangle of H.
+  H_.topLeftCorner(nu, nu) = H_const_.topLeftCorner(nu, nu);
+  H_.topLeftCorner(nu, nu).selfadjointView<Eigen::Lower>().rankUpdate(G_w_.transpose());
+  g_.head(nu).noalias() = G_w_.transpose() * e_w_;
+  g_.head(m_) -= rd_w_.cwiseProduct(u_prev_);
+  g_(nu) = params_.slack_linear_weight;
+
+  bound_moves();
+  b_.segment(0, nu) = hi_;
+  b_.segment(nu, nu) = -lo_;
+  for (int k = 0; k < nc_; ++k) {
+    b_.segment(2 * nu + k * m_, m_) = du_max_;
+    b_.segment(3 * nu + k * m_, m_) = -du_min_;
+  }
+  b_.segment(2 * nu, m_) += u_prev_;
+  b_.segment(3 * nu, m_) -= u_prev_;
+
+  for (int r = 0; r < np_; ++r)
+    for (int o = 0; o < l_; ++o) {
+      const int hi_row = 4 * nu + r * l_ + o, lo_row = hi_row + np_ * l_;
+      const double y_free = y_free_(r * l_ + o);
+      if (std::isfinite(y_max_(o))) {
+        A_.row(hi_row).head(nu) = G_.row(r * l_ + o);
+        A_(hi_row, nu) = -1.0;
+        b_(hi_row) = y_max_(o) - y_free;
+      }
+      if (std::isfinite(y_min_(o))) {
+        A_.row(lo_row).head(nu) = -G_.row(r * l_ + o);
+        A_(lo_row, nu) = -1.0;
+        b_(lo_row) = -y_min_(o) + y_free;
+      }
+    }
+}
+
+void Spc::plan() {
+  window_.head((p_ - 1) * q_) = hist_.tail((p_ - 1) * q_);
+  window_.segment((p_ - 1) * q_ + m_, l_) = y_s_;
+  predictor_.free_response(window_, y_free_);
+  build_qp();
+  const QpStatus status = qp_.solve(H_, g_, A_, b_);
+  report_.qp_status = status;
+  report_.qp_iterations = qp_.iterations();
+  const int nu = nc_ * m_;
+  if (status == QpStatus::solved) {
+    report_.status = SpcStatus::solved;
+    const auto& x = qp_.solution();
+    u_s_ = x.head(m_);
+    report_.slack = x(nu);
+    y_plan_phys_ = y_free_;
+    y_plan_phys_.noalias() += G_ * x.head(nu);
+  } else {
+    report_.status = SpcStatus::held_last_input;
+    report_.slack = 0.0;
+    ++health_.qp_failures;
+    u_s_ = u_prev_.cwiseMax(lo_.head(m_)).cwiseMin(hi_.head(m_));
+    y_plan_phys_ = y_free_;
+    for (int r = 0; r < np_; ++r)
+      y_plan_phys_.segment(r * l_, l_).noalias() += G_.block(r * l_, nu - m_, l_, m_) * u_s_;
+  }
+  for (int r = 0; r < np_; ++r)
+    y_plan_phys_.segment(r * l_, l_) = y0_ + sy_.cwiseProduct(y_plan_phys_.segment(r * l_, l_));
+}
+
+void Spc::note_limit_usage() {
+  const double keep = 1.0 - 1.0 / params_.limit_usage_memory;
+  for (int i = 0; i < m_; ++i) {
+    const bool on_limit = u_s_(i) >= u_max_(i) - kOnLimitTolerance || u_s_(i) <= u_min_(i) + kOnLimitTolerance;
+    health_.limit_fraction(i) = keep * health_.limit_fraction(i) + (1.0 - keep) * (on_limit ? 1.0 : 0.0);
+  }
+}
+
+const Eigen::VectorXd& Spc::step(const Eigen::Ref<const Eigen::VectorXd>& y_meas,
+                                 const Eigen::Ref<const Eigen::VectorXd>& r) {
+  require(r.size() == l_, "Spc::step: reference of size l");
+  for (int k = 0; k < np_; ++k) r_s_.segment(k * l_, l_) = (r - y0_).cwiseQuotient(sy_);
+  return run_step(y_meas);
+}
+
+const Eigen::VectorXd& Spc::step_preview(const Eigen::Ref<const Eigen::VectorXd>& y_meas,
+                                         const Eigen::Ref<const Eigen::MatrixXd>& r_future) {
+  require(r_future.rows() == l_ && r_future.cols() == np_, "Spc::step_preview: reference is l × N_p");
+  for (int k = 0; k < np_; ++k) r_s_.segment(k * l_, l_) = (r_future.col(k) - y0_).cwiseQuotient(sy_);
+  return run_step(y_meas);
+}
+
+const Eigen::VectorXd& Spc::run_step(const Eigen::Ref<const Eigen::VectorXd>& y_meas) {
+  if (!predictor_.initialised()) throw std::logic_error("Spc::step before initialise");
+  require(y_meas.size() == l_, "Spc::step: measurement of size l");
+  y_s_ = (y_meas - y0_).cwiseQuotient(sy_);
+  learn(y_s_);
+  plan();
+  push_sample(u_s_, y_s_);
+  note_limit_usage();
+  ++health_.steps;
+  u_phys_ = u0_ + su_.cwiseProduct(u_s_);
+  return u_phys_;
+}
+
+void Spc::observe(const Eigen::Ref<const Eigen::VectorXd>& y_meas, const Eigen::Ref<const Eigen::VectorXd>& u_applied) {
+  if (!predictor_.initialised()) throw std::logic_error("Spc::observe before initialise");
+  require(y_meas.size() == l_ && u_applied.size() == m_, "Spc::observe: sizes l and m");
+  y_s_ = (y_meas - y0_).cwiseQuotient(sy_);
+  learn(y_s_);
+  u_s_ = (u_applied - u0_).cwiseQuotient(su_);
+  push_sample(u_s_, y_s_);
+  u_phys_ = u_applied;
+}
+
+}  // namespace b747::control

@@ -1,0 +1,264 @@
+// SPC in closed loop on LTI plants: offset-free step tracking, hard input/rate bounds, soft
+// output bounds, limits shrunk at run time, and re-adaptation after abrupt plant changes.
+#include "control/spc.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "spc_test_plants.h"
+
+namespace b747::control {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using test::InnovationPlant;
+using test::Normal;
+
+constexpr int kInputs = 3, kOutputs = 3;
+// Documented re-adaptation bound (docs/spc.md): samples after an abrupt plant change until the
+// tracking error stays below threshold, with adaptation_params() (10 Hz: 20 s).
+constexpr int kRecoverySamples = 200;
+
+SpcParams loop_params() {
+  SpcParams params;
+  params.past_horizon = 10;
+  params.prediction_horizon = 20;
+  params.control_horizon = 5;
+  params.forgetting = 0.995;
+  params.output_weight = {1.0, 1.0, 0.0};  // the third output is only watched
+  params.input_weight = {0.0, 0.0, 0.0};
+  params.input_rate_weight = {0.05, 0.05, 0.05};
+  return params;
+}
+
+// Faster forgetting for the re-adaptation tests: in closed loop the only excitation is the
+// noise and the reference steps, so the time to overturn the pre-change data scales like
+// ln(old/new information)/(1 − λ); p = 5 keeps 1/(1 − λ) = 50 > p(m + l) = 30 regressors.
+SpcParams adaptation_params() {
+  SpcParams params = loop_params();
+  params.past_horizon = 5;
+  params.forgetting = 0.98;
+  return params;
+}
+
+// A stable 3×3 plant, 5 states, whose tracked outputs can be steered by any two inputs.
+InnovationPlant loop_plant(double noise_std) {
+  Normal normal(1234);
+  for (;;) {
+    InnovationPlant plant = test::stable_plant(5, kInputs, kOutputs, 0.85, 0.8, normal);
+    plant.noise_std = noise_std;
+    const MatrixXd I = MatrixXd::Identity(5, 5);
+    const MatrixXd dc = (plant.C * (I - plant.A).inverse() * plant.B).topRows(2);
+    bool ok = true;
+    for (int dropped = 0; dropped < kInputs; ++dropped) {
+      MatrixXd pair(2, 2);
+      for (int i = 0, c = 0; i < kInputs; ++i)
+        if (i != dropped) pair.col(c++) = dc.col(i);
+      const Eigen::JacobiSVD<MatrixXd> svd(pair);
+      ok = ok && svd.singularValues()(1) > 0.3 * svd.singularValues()(0) && svd.singularValues()(1) > 0.5;
+    }
+    if (ok) return plant;
+  }
+}
+
+// Physical plant around an operating point: input u − u0, output y0 + C x + e.
+struct Loop {
+  InnovationPlant plant;
+  VectorXd u0, y0;
+  Normal noise{99};
+  Spc spc;
+
+  Loop(const InnovationPlant& p, const SpcParams& params)
+      : plant(p), u0(VectorXd::LinSpaced(kInputs, 0.5, 1.5)), y0(VectorXd::LinSpaced(kOutputs, -2.0, 3.0)),
+        spc(kInputs, kOutputs, params, operating_point()) {
+    identify(600 + params.past_horizon);
+  }
+  SpcOperatingPoint operating_point() const {
+    SpcOperatingPoint op;
+    op.u0.assign(u0.data(), u0.data() + kInputs);
+    op.y0.assign(y0.data(), y0.data() + kOutputs);
+    op.u_scale.assign(kInputs, 1.0);
+    op.y_scale.assign(kOutputs, 2.0);
+    return op;
+  }
+  VectorXd measure() {
+    e = plant.noise_std * noise.vector(kOutputs);
+    return y0 + plant.output(e);
+  }
+  void apply(const VectorXd& u) { plant.advance(u - u0, e); }
+  void identify(int samples) {
+    test::BinaryNoise prbs(kInputs, 1.0, 5, 7);
+    MatrixXd U(kInputs, samples), Y(kOutputs, samples);
+    for (int k = 0; k < samples; ++k) {
+      Y.col(k) = measure();
+      U.col(k) = u0 + prbs.next();
+      apply(U.col(k));
+    }
+    spc.initialise(U, Y);
+  }
+  VectorXd e = VectorXd::Zero(kOutputs);
+};
+
+VectorXd reference(double r0, double r1) {
+  VectorXd r(kOutputs);
+  r << r0, r1, 0.0;
+  return r;
+}
+
+TEST(SpcClosedLoop, TracksStepsWithoutSteadyStateError) {
+  Loop loop(loop_plant(0.01), loop_params());
+  const VectorXd targets[] = {reference(1.0, -0.5), reference(-0.8, 0.7), reference(0.3, 1.2)};
+  for (const VectorXd& r_dev : targets) {
+    const VectorXd r = loop.y0 + r_dev;
+    VectorXd error_sum = VectorXd::Zero(2);
+    for (int k = 0; k < 150; ++k) {
+      const VectorXd y = loop.measure();
+      if (k >= 100) error_sum += (y - r).head(2);
+      loop.apply(loop.spc.step(y, r));
+      ASSERT_EQ(loop.spc.report().status, SpcStatus::solved);
+    }
+    // The mean error over the last 50 samples is at the noise level (σ = 0.01 → σ/√50 ≈ 0.0014).
+    EXPECT_LT((error_sum / 50.0).cwiseAbs().maxCoeff(), 0.006) << r_dev.transpose();
+  }
+  EXPECT_EQ(loop.spc.health().qp_failures, 0);
+  EXPECT_GT(loop.spc.health().updates, 400);
+}
+
+TEST(SpcClosedLoop, RespectsInputRateAndSoftOutputBounds) {
+  Loop loop(loop_plant(0.01), loop_params());
+  const VectorXd u_min = loop.u0.array() - 0.6, u_max = loop.u0.array() + 0.6;
+  const VectorXd rate = VectorXd::Constant(kInputs, 0.05);
+  loop.spc.set_input_limits(u_min, u_max, -rate, rate);
+  // Output 0 is asked for 1.0 but softly bounded to 0.5: the bound wins, exactly (exact penalty).
+  VectorXd y_min = VectorXd::Constant(kOutputs, -INFINITY), y_max = VectorXd::Constant(kOutputs, INFINITY);
+  y_max(0) = loop.y0(0) + 0.5;
+  loop.spc.set_output_limits(y_min, y_max);
+  const VectorXd r = loop.y0 + reference(1.0, -0.3);
+  VectorXd u_last = loop.u0, y_sum = VectorXd::Zero(kOutputs);
+  int saturated_steps = 0;
+  for (int k = 0; k < 300; ++k) {
+    const VectorXd y = loop.measure();
+    const VectorXd u = loop.spc.step(y, r);
+    ASSERT_EQ(loop.spc.report().status, SpcStatus::solved);
+    EXPECT_TRUE((u.array() >= u_min.array() - 1e-8).all() && (u.array() <= u_max.array() + 1e-8).all()) << k;
+    EXPECT_LE((u - u_last).cwiseAbs().maxCoeff(), 0.05 + 1e-8) << k;
+    if ((u - u_last).cwiseAbs().maxCoeff() > 0.05 - 1e-8) ++saturated_steps;
+    if (k >= 200) y_sum += y;
+    u_last = u;
+    loop.apply(u);
+  }
+  EXPECT_GT(saturated_steps, 0);  // the rate bound was active, not merely slack
+  const VectorXd y_mean = y_sum / 100.0;
+  EXPECT_NEAR(y_mean(0), y_max(0), 0.01);
+  EXPECT_LT(loop.spc.report().slack, 1e-6);
+  EXPECT_NEAR(y_mean(1), r(1), 0.01);  // the other output still tracks
+}
+
+TEST(SpcClosedLoop, RelaxesInputBoundsThatTheRateCannotReachAfterTheyShrink) {
+  Loop loop(loop_plant(0.01), loop_params());
+  const VectorXd rate = VectorXd::Constant(kInputs, 0.05);
+  loop.spc.set_input_limits(loop.u0.array() - 2.0, loop.u0.array() + 2.0, -rate, rate);
+  const VectorXd r = loop.y0 + reference(1.5, -1.0);
+  for (int k = 0; k < 150; ++k) {
+    const VectorXd y = loop.measure();
+    loop.apply(loop.spc.step(y, r));
+  }
+  const VectorXd u_before = loop.spc.input();
+  ASSERT_GT((u_before - loop.u0).cwiseAbs().maxCoeff(), 0.4);
+  // A fault shrinks the box to ±0.1 around u0: out of reach of one 0.05 move.
+  const VectorXd u_min = loop.u0.array() - 0.1, u_max = loop.u0.array() + 0.1;
+  loop.spc.set_input_limits(u_min, u_max, -rate, rate);
+  const int samples_to_enter = static_cast<int>(std::ceil(((u_before - loop.u0).cwiseAbs().maxCoeff() - 0.1) / 0.05));
+  VectorXd u_last = u_before;
+  for (int k = 1; k <= samples_to_enter + 5; ++k) {
+    const VectorXd y = loop.measure();
+    const VectorXd u = loop.spc.step(y, r);
+    ASSERT_EQ(loop.spc.report().status, SpcStatus::solved) << k;
+    EXPECT_LE((u - u_last).cwiseAbs().maxCoeff(), 0.05 + 1e-8);
+    // An input that cannot reach the box in one move goes toward it at the full rate; one that
+    // can is inside it.
+    for (int i = 0; i < kInputs; ++i) {
+      if (u_last(i) > u_max(i) + 0.05) {
+        EXPECT_NEAR(u(i), u_last(i) - 0.05, 1e-8);
+      } else if (u_last(i) < u_min(i) - 0.05) {
+        EXPECT_NEAR(u(i), u_last(i) + 0.05, 1e-8);
+      } else {
+        EXPECT_TRUE(u(i) >= u_min(i) - 1e-8 && u(i) <= u_max(i) + 1e-8) << k;
+      }
+    }
+    if (k == 1) {
+      EXPECT_TRUE(loop.spc.report().limits_relaxed);
+    }
+    u_last = u;
+    loop.apply(u);
+  }
+  EXPECT_FALSE(loop.spc.report().limits_relaxed);
+  EXPECT_TRUE((u_last.array() >= u_min.array() - 1e-8).all() && (u_last.array() <= u_max.array() + 1e-8).all());
+  EXPECT_GT(loop.spc.health().relaxed_limits, 0);
+  EXPECT_THROW(loop.spc.set_input_limits(u_max, u_min, -rate, rate), std::invalid_argument);
+}
+
+struct Recovery {
+  int last_bad_before = -1;  // last badly tracked sample before the change (−1: none)
+  int samples_after = -1;    // last badly tracked sample after the change, minus change_at
+};
+
+// Square-wave references keep the loop excited. A sample is "bad" when the 20-sample moving RMS
+// tracking error exceeds `threshold`; the first 25 samples of each reference level (the step
+// transient itself) are not judged.
+Recovery track_through_change(Loop& loop, int samples, int change_at, double threshold,
+                              const std::function<void(InnovationPlant&)>& change) {
+  Recovery recovery;
+  std::vector<double> squared;
+  const VectorXd rate = VectorXd::Constant(kInputs, 0.2);
+  loop.spc.set_input_limits(loop.u0.array() - 2.0, loop.u0.array() + 2.0, -rate, rate);
+  for (int k = 0; k < samples; ++k) {
+    if (k == change_at) change(loop.plant);
+    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
+    const VectorXd r = loop.y0 + reference(0.5 * sign, -0.4 * sign);
+    const VectorXd y = loop.measure();
+    squared.push_back((y - r).head(2).squaredNorm());
+    loop.apply(loop.spc.step(y, r));
+    if (k < 60 || k % 60 < 25) continue;
+    double sum = 0.0;
+    for (int i = k - 19; i <= k; ++i) sum += squared[static_cast<size_t>(i)];
+    if (std::sqrt(sum / 20.0) <= threshold) continue;
+    if (k < change_at) recovery.last_bad_before = k;
+    else recovery.samples_after = k - change_at;
+  }
+  return recovery;
+}
+
+TEST(SpcClosedLoop, ReadaptsAfterAnInputGainFlipsSign) {
+  Loop loop(loop_plant(0.02), adaptation_params());
+  const Recovery recovery =
+      track_through_change(loop, 1200, 300, 0.1, [](InnovationPlant& plant) { plant.B.col(0) *= -1.0; });
+  RecordProperty("sign_flip_recovery_samples", recovery.samples_after);
+  EXPECT_EQ(recovery.last_bad_before, -1);
+  EXPECT_GT(recovery.samples_after, 0);  // the flip does upset the loop
+  EXPECT_LT(recovery.samples_after, kRecoverySamples);
+  EXPECT_EQ(loop.spc.health().qp_failures, 0);
+}
+
+TEST(SpcClosedLoop, ReadaptsAfterAnInputSticks) {
+  Loop loop(loop_plant(0.02), adaptation_params());
+  const Recovery recovery =
+      track_through_change(loop, 1200, 300, 0.1, [](InnovationPlant& plant) { plant.B.col(1).setZero(); });
+  RecordProperty("stuck_input_recovery_samples", recovery.samples_after);
+  EXPECT_EQ(recovery.last_bad_before, -1);
+  EXPECT_LT(recovery.samples_after, kRecoverySamples);
+  // The stuck input's learned effect has collapsed relative to the live ones.
+  const VectorXd effect = loop.spc.health().input_effect;
+  EXPECT_LT(effect(1), 0.3 * std::min(effect(0), effect(2)));
+}
+
+}  // namespace
+}  // namespace b747::control
