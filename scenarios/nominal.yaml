@@ -14,7 +14,8 @@ initial:
   pitch_surface: stabilizer
   lateral: zero_sideslip
 controller:
-  kind: open_loop
+  kind: spc
+  spc: ../config/spc_default.yaml
 references:
   - {t_s: 100, psi_deg: 300}
   - {t_s: 200, h_m: 100}

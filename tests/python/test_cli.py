@@ -92,7 +92,7 @@ class CommandLine(unittest.TestCase):
 
     def test_sigint_leaves_a_readable_interrupted_log(self):
         log = self.dir / "long.h5"
-        proc = subprocess.Popen([b747sim(), SCENARIO, "-o", str(log), "--set", "duration_s=100000", "-q"],
+        proc = subprocess.Popen([b747sim(), SCENARIO, "-o", str(log), "--set", "duration_s=100000", "--set", "controller.kind=open_loop", "-q"],
                                 cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         deadline = time.time() + 60
         while not log.exists() and time.time() < deadline:

@@ -3,6 +3,7 @@
 // faults are timed events; turbulence, wind, sensors, integrator and log have their own blocks.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "app/config_include.h"
 #include "app/cvode_integrator.h"
 #include "app/references.h"
+#include "app/spc_flight.h"
 
 namespace b747::app {
 
@@ -31,13 +33,20 @@ struct FaultEvent {
   template <class C> void check(C& c) const { fault.check(c); }
 };
 
-enum class ControllerKind { open_loop };
+// open_loop holds the trim commands (for open-loop checks); spc is the paper's
+// fault-tolerant controller, configured by its own file.
+enum class ControllerKind { open_loop, spc };
 
 struct ControllerChoice {
   ControllerKind kind = ControllerKind::open_loop;
+  std::optional<Included<SpcFlightParams>> spc;
 
   template <class V> void visit(V& v) {
-    v.choice("kind", kind, {{"open_loop", ControllerKind::open_loop}});
+    v.choice("kind", kind, {{"open_loop", ControllerKind::open_loop}, {"spc", ControllerKind::spc}});
+    v.optional("spc", spc);
+  }
+  template <class C> void check(C& c) const {
+    if (kind == ControllerKind::spc && !spc) c.fail("spc", "kind spc needs its configuration file (spc: ...)");
   }
 };
 

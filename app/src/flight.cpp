@@ -1,0 +1,113 @@
+#include "app/flight.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "plant_system.h"
+
+namespace b747::app {
+namespace {
+
+std::int64_t tick_of(double t_s) { return std::llround(t_s / kTick_s); }
+
+Setpoints initial_setpoints(const aircraft::TrimSpec& trim) {
+  return {trim.h_m, trim.heading_deg * std::numbers::pi / 180.0, trim.V_tas_mps};
+}
+
+std::string envelope_message(double t_s, const aircraft::FlightState& s, const char* what) {
+  constexpr double deg = 180.0 / std::numbers::pi;
+  std::ostringstream msg;
+  msg << what << " before t = " << t_s << " s (h " << s.h_m << " m, V " << s.V_tas_mps
+      << " m/s, alpha " << s.alpha_rad * deg << " deg, beta " << s.beta_rad * deg << " deg)";
+  return msg.str();
+}
+
+}  // namespace
+
+struct Flight::Parts {
+  Parts(const aircraft::Model& model, const aircraft::Data& data, const FlightSetup& setup,
+        const aircraft::TrimResult& trim)
+      : plant(model, data),
+        integrator(plant, setup.integrator, 0.0, trim.x.data()),
+        turbulence(setup.turbulence, model.span_m, kTick_s, setup.seed),
+        wind(setup.wind),
+        sensors(setup.sensors, setup.seed),
+        true_heading({.noise_enabled = false}, 0),
+        loop(kTick_s),
+        x(trim.x) {
+    plant.commands = trim.u;
+  }
+
+  PlantSystem plant;
+  CvodeIntegrator integrator;
+  aircraft::DrydenTurbulence turbulence;
+  aircraft::SteadyWind wind;
+  aircraft::SensorModel sensors;
+  aircraft::SensorModel true_heading;  // noise off: only unwraps ψ for the record
+  TickLoop loop;
+  aircraft::State x;                   // scratch for state changes (faults)
+  aircraft::FlightState flight;
+  aircraft::Outputs measured;
+  Setpoints setpoints;
+};
+
+Flight::Flight(const FlightSetup& setup)
+    : model_(*setup.model),
+      data_(aircraft::make_data(model_)),
+      trim_(aircraft::trim(model_, data_, setup.initial)),
+      setup_(setup),
+      references_(initial_setpoints(setup.initial), setup.references),
+      parts_(std::make_unique<Parts>(model_, data_, setup_, trim_)) {
+  add_stages();
+}
+
+Flight::~Flight() = default;
+
+void Flight::add_stages() {
+  Parts& p = *parts_;
+  p.loop.add_stage("sensors", 1, [this, &p](const Tick& tick) {
+    p.flight = aircraft::observe(model_, data_, tick.x, p.plant.gust);
+    if (p.plant.last_status() == aircraft::Status::out_of_envelope)
+      throw EnvelopeExceeded(envelope_message(tick.t_s, p.flight, "state left the model's envelope"));
+    if (p.flight.h_m < 0.0) throw EnvelopeExceeded(envelope_message(tick.t_s, p.flight, "ground impact"));
+    const aircraft::Outputs truth = aircraft::true_outputs(p.flight);
+    p.measured = p.sensors.measure(truth);
+    p.flight.psi_rad = p.true_heading.measure(truth)[aircraft::Output::psi];
+  });
+  p.loop.add_stage("controller", kTicksPerControlStep, [this, &p](const Tick& tick) {
+    p.setpoints = references_.at(tick.t_s);
+    if (progress_) progress_(tick.t_s);
+    if (!controller_) return;
+    controller_->step(tick.t_s, p.measured, p.setpoints, p.plant.commands);
+    p.loop.mark_discontinuity();
+  });
+  p.loop.add_stage("faults", 1, [this, &p](const Tick& tick) {
+    for (const TimedFault& f : setup_.faults) {
+      if (tick_of(f.t_s) != tick.k) continue;
+      std::copy(tick.x, tick.x + aircraft::kNumStates, p.x.begin());
+      aircraft::activate_fault(model_, data_, f.fault, tick.t_s, p.x.data());
+      p.loop.replace_state(p.x.data());
+      if (fault_listener_) fault_listener_(tick.t_s, f.fault);
+    }
+  });
+  p.loop.add_stage("turbulence", 1, [&p](const Tick& tick) {
+    const Eigen::Matrix3d C_b_to_n = aircraft::rotation_body_to_ned(aircraft::quaternion_of(tick.x));
+    p.plant.gust = p.turbulence.step(p.flight.V_tas_mps, p.flight.h_m);
+    p.plant.gust.velocity_b_mps += p.wind.velocity_b_mps(C_b_to_n, p.flight.h_m);
+    p.loop.mark_discontinuity();
+  });
+  p.loop.add_stage("recorder", 1, [this, &p](const Tick& tick) {
+    if (recorder_) recorder_({tick, p.flight, p.measured, p.plant.commands, p.setpoints});
+  });
+}
+
+LoopEnd Flight::run(double duration_s, const std::atomic<bool>* stop) {
+  return parts_->loop.run(parts_->integrator, tick_of(duration_s), stop);
+}
+
+double Flight::end_time_s() const { return static_cast<double>(std::max<std::int64_t>(parts_->loop.last_tick(), 0)) * kTick_s; }
+
+IntegratorStats Flight::integrator_stats() const { return parts_->integrator.stats(); }
+
+}  // namespace b747::app

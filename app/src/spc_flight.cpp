@@ -1,0 +1,137 @@
+#include "app/spc_flight.h"
+
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace b747::app {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kControlDt_s = kTick_s * kTicksPerControlStep;
+// identification flights draw their own turbulence and noise: a stream of their own
+constexpr std::uint64_t kIdentificationStream = 0x1D3A'F11C'0000'0001ULL;
+
+std::vector<double> zeros(int n) { return std::vector<double>(static_cast<std::size_t>(n), 0.0); }
+
+void require_size(const std::vector<double>& v, std::size_t n, const char* what) {
+  if (v.size() != n)
+    throw std::invalid_argument(std::string("SPC mode: ") + what + " needs " + std::to_string(n) +
+                                " values, got " + std::to_string(v.size()));
+}
+
+}  // namespace
+
+struct SpcFlight::Mode {
+  Mode(InputSetKind kind, const SpcModeParams& p, const FlightSetup& setup,
+       const aircraft::TrimResult& trim, const aircraft::Outputs& y_trim, const SpcFlightParams& all)
+      : set(kind, trim.u),
+        spc(set.size(), static_cast<int>(aircraft::kNumOutputs), p.spc, operating_point(p, y_trim)),
+        u(set.size()) {
+    require_size(p.excitation_amplitude, static_cast<std::size_t>(set.size()), "excitation_amplitude");
+    const int samples = static_cast<int>(std::lround(all.identification_s / kControlDt_s)) + p.spc.past_horizon;
+    const IdentificationData data = identification_flight(
+        setup, kind, p.excitation_amplitude, all.excitation, samples, {}, setup.seed ^ kIdentificationStream);
+    spc.initialise(data.u, data.y);
+    Eigen::VectorXd u_min(set.size()), u_max(set.size()), rate_min(set.size()), rate_max(set.size());
+    set.limits(*setup.model, kControlDt_s, u_min.data(), u_max.data(), rate_min.data(), rate_max.data());
+    spc.set_input_limits(u_min, u_max, rate_min, rate_max);
+    if (!p.output_min.empty() || !p.output_max.empty()) {
+      require_size(p.output_min, aircraft::kNumOutputs, "output_min");
+      require_size(p.output_max, aircraft::kNumOutputs, "output_max");
+      spc.set_output_limits(Eigen::Map<const Eigen::VectorXd>(p.output_min.data(), aircraft::kNumOutputs),
+                            Eigen::Map<const Eigen::VectorXd>(p.output_max.data(), aircraft::kNumOutputs));
+    }
+    spc.reset();
+  }
+
+  static control::SpcOperatingPoint operating_point(const SpcModeParams& p, const aircraft::Outputs& y_trim) {
+    require_size(p.output_scale, aircraft::kNumOutputs, "output_scale");
+    const int m = static_cast<int>(p.excitation_amplitude.size());
+    return {zeros(m), p.excitation_amplitude,
+            std::vector<double>(y_trim.values.begin(), y_trim.values.end()), p.output_scale};
+  }
+
+  InputSet set;
+  control::Spc spc;
+  Eigen::VectorXd u;
+};
+
+struct SpcFlight::Channels {
+  explicit Channels(RunLog& log) : g(log.group("/control", 1.0 / kControlDt_s)) {
+    h_ref = g.add("reference/h_ref_m", "m", "altitude reference (scenario)");
+    psi_ref = g.add("reference/psi_ref_deg", "deg", "heading reference (scenario), unwrapped");
+    phi_ref = g.add("reference/phi_ref_deg", "deg", "roll reference from the outer loop (eq. 2)");
+    theta_ref = g.add("reference/theta_ref_deg", "deg", "pitch reference from the outer loop (eq. 1)");
+    V_ref = g.add("reference/V_tas_ref_mps", "m/s", "airspeed reference");
+    beta_ref = g.add("reference/beta_ref_deg", "deg", "sideslip reference");
+    status = g.add_int("spc/status", "1", "0 solved, 1 held last input (QP did not solve)");
+    qp_status = g.add_int("spc/qp_status", "1", "0 solved, 1 max iterations, 2 infeasible, 3 numerical failure");
+    qp_iterations = g.add_int("spc/qp_iterations", "1", "active-set changes of the QP");
+    rejected = g.add_int("spc/predictor_rejected", "1", "1 when the growth guard kept the last predictor");
+    innovation = g.add("spc/innovation_normalised", "1", "a-priori innovation against R22 R22'/N_eff, per output");
+    growth = g.add("spc/growth_ratio", "1", "Markov-parameter growth over the horizon of the candidate predictor");
+    min_r11 = g.add("spc/min_diag_r11", "1", "smallest |diag R11| (scaled)");
+    cond_r11 = g.add("spc/cond_r11", "1", "max/min |diag R11|");
+    slack = g.add("spc/slack", "1", "soft output-constraint slack (scaled)");
+  }
+
+  LogGroup& g;
+  Channel h_ref, psi_ref, phi_ref, theta_ref, V_ref, beta_ref;
+  IntChannel status, qp_status, qp_iterations, rejected;
+  Channel innovation, growth, min_r11, cond_r11, slack;
+};
+
+SpcFlight::SpcFlight(const SpcFlightParams& params, const FlightSetup& setup,
+                     const aircraft::TrimResult& trim, RunLog* log)
+    : params_(params),
+      outer_(params.outer),
+      y_(static_cast<Eigen::Index>(aircraft::kNumOutputs)),
+      r_(static_cast<Eigen::Index>(aircraft::kNumOutputs)) {
+  const aircraft::Data data = aircraft::make_data(*setup.model);
+  const aircraft::Outputs y_trim = aircraft::true_outputs(aircraft::observe(*setup.model, data, trim.x.data()));
+  active_ = std::make_unique<Mode>(InputSetKind::nominal, params.nominal, setup, trim, y_trim, params);
+  if (log) channels_ = std::make_unique<Channels>(*log);
+}
+
+SpcFlight::~SpcFlight() = default;
+
+void SpcFlight::step(double t_s, const aircraft::Outputs& measured, const Setpoints& refs,
+                     aircraft::Commands& commands) {
+  using aircraft::Output;
+  const control::OuterLoopCommand c = outer_.step(kControlDt_s, measured[Output::h], refs.h_m,
+                                                  measured[Output::psi], refs.psi_rad,
+                                                  measured[Output::alpha], refs.V_tas_mps);
+  for (std::size_t o = 0; o < aircraft::kNumOutputs; ++o) y_[static_cast<Eigen::Index>(o)] = measured.values[o];
+  // only φ, θ, V and β carry weight (paper Sec. V); the others are references to themselves
+  r_ = y_;
+  r_[static_cast<Eigen::Index>(aircraft::index(Output::phi))] = c.phi_ref_rad;
+  r_[static_cast<Eigen::Index>(aircraft::index(Output::theta))] = c.theta_ref_rad;
+  r_[static_cast<Eigen::Index>(aircraft::index(Output::V_tas))] = c.V_tas_ref_mps;
+  r_[static_cast<Eigen::Index>(aircraft::index(Output::beta))] = 0.0;
+  const Eigen::VectorXd& u = active_->spc.step(y_, r_);
+  active_->set.apply(u.data(), commands);
+
+  if (!channels_) return;
+  Channels& ch = *channels_;
+  const control::SpcStepReport& rep = active_->spc.report();
+  const control::SpcHealth& health = active_->spc.health();
+  ch.g.begin_sample(t_s);
+  ch.g.set(ch.h_ref, refs.h_m);
+  ch.g.set(ch.psi_ref, refs.psi_rad * kDeg);
+  ch.g.set(ch.phi_ref, c.phi_ref_rad * kDeg);
+  ch.g.set(ch.theta_ref, c.theta_ref_rad * kDeg);
+  ch.g.set(ch.V_ref, c.V_tas_ref_mps);
+  ch.g.set(ch.beta_ref, 0.0);
+  ch.g.set(ch.status, static_cast<std::int32_t>(rep.status));
+  ch.g.set(ch.qp_status, static_cast<std::int32_t>(rep.qp_status));
+  ch.g.set(ch.qp_iterations, rep.qp_iterations);
+  ch.g.set(ch.rejected, rep.predictor_rejected ? 1 : 0);
+  ch.g.set(ch.innovation, health.innovation_normalised);
+  ch.g.set(ch.growth, health.growth_ratio);
+  ch.g.set(ch.min_r11, health.min_diag_r11);
+  ch.g.set(ch.cond_r11, health.cond_estimate_r11);
+  ch.g.set(ch.slack, rep.slack);
+}
+
+}  // namespace b747::app

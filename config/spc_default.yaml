@@ -1,0 +1,29 @@
+# The fault-tolerant SPC (app/include/app/spc_flight.h): outer loop (paper eqs. 1-2), the
+# identification flight that initialises each SPC mode (Sec. IV), and the SPC of each mode.
+# Tuning rationale: docs/closed-loop.md. Angles in rad, speeds m/s, altitudes m (SI inside).
+outer:
+  kp_theta: -0.002       # rad/m: 10 m error -> 0.011 rad (0.6 deg) of flight path
+  ki_theta: -0.00005     # rad/(m s)
+  kd_theta: -0.004       # rad/(m/s): damps the altitude response against the phugoid
+  gamma_min_rad: -0.09   # -5 deg flight path: the descent to 100 m takes ~110 s
+  gamma_max_rad: 0.09
+  kp_phi: -1.0           # rad/rad: 25 deg bank for a 25 deg heading error
+  ki_phi: -0.005
+  kd_phi: 0.0
+  phi_max_rad: 0.44      # 25 deg bank limit
+excitation:
+  switch_probability: 0.2  # PRBS: mean hold 0.5 s
+identification_s: 100      # j = 1000 samples at 10 Hz, as the paper
+nominal:                   # Table 1: aileron, elevator, rudder, engine
+  spc:
+    past_horizon: 20
+    prediction_horizon: 50   # 5 s (docs/spc.md, spc-prototype-findings: 2 s loses airspeed)
+    control_horizon: 5
+    forgetting: 0.999
+    prior_floor: 0.1
+    growth_guard: true
+    output_weight: [1.0e4, 1.0e4, 0, 1.0, 0, 1.0e4, 0]   # phi, theta, psi, V, alpha, beta, h (1/unit^2)
+    input_weight: [1.0, 1.0, 1.0, 1.0]                   # aileron, elevator, rudder (1/rad^2), engine (1/EPR^2)
+    input_rate_weight: [1.0e3, 1.0e3, 1.0e3, 1.0e3]
+  excitation_amplitude: [0.035, 0.017, 0.035, 0.03]     # 2 deg, 1 deg, 2 deg, 0.03 EPR
+  output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]

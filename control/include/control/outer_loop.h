@@ -1,0 +1,50 @@
+// The outer loop of the paper (eqs. 1-2): altitude error → pitch-angle reference (plus α),
+// heading error → roll-angle reference; the airspeed reference passes through. Errors are
+// measured − reference, as the paper writes them, so the proportional gains are negative.
+// Each PID has its own output limit and anti-windup (control/pid.h); the α term of eq. 1 is
+// added after the limit, so the limit bounds the commanded flight-path angle.
+#pragma once
+
+#include "control/pid.h"
+
+namespace b747::control {
+
+struct OuterLoopParams {
+  double kp_theta = 0.0, ki_theta = 0.0, kd_theta = 0.0;  // rad per m, per m·s, per m/s
+  double gamma_min_rad = 0.0, gamma_max_rad = 0.0;        // limit of the PID part of eq. 1
+  double kp_phi = 0.0, ki_phi = 0.0, kd_phi = 0.0;        // rad per rad, per rad·s, per rad/s
+  double phi_max_rad = 0.0;                               // bank limit, symmetric
+
+  template <class V> void visit(V& v) {
+    v.field("kp_theta", kp_theta, -1.0, 0.0);
+    v.field("ki_theta", ki_theta, -1.0, 0.0);
+    v.field("kd_theta", kd_theta, -10.0, 0.0);
+    v.field("gamma_min_rad", gamma_min_rad, -0.5, 0.0);
+    v.field("gamma_max_rad", gamma_max_rad, 0.0, 0.5);
+    v.field("kp_phi", kp_phi, -10.0, 0.0);
+    v.field("ki_phi", ki_phi, -10.0, 0.0);
+    v.field("kd_phi", kd_phi, -100.0, 0.0);
+    v.field("phi_max_rad", phi_max_rad, 0.0, 1.0);
+  }
+};
+
+struct OuterLoopCommand {
+  double theta_ref_rad = 0.0;
+  double phi_ref_rad = 0.0;
+  double V_tas_ref_mps = 0.0;
+};
+
+class OuterLoop {
+ public:
+  explicit OuterLoop(const OuterLoopParams& params);
+
+  void reset();
+  OuterLoopCommand step(double dt_s, double h_m, double h_ref_m, double psi_rad, double psi_ref_rad,
+                        double alpha_rad, double V_tas_ref_mps);
+
+ private:
+  Pid altitude_;
+  Pid heading_;
+};
+
+}  // namespace b747::control

@@ -1,0 +1,34 @@
+#include "control/outer_loop.h"
+
+#include <gtest/gtest.h>
+
+namespace b747::control {
+namespace {
+
+OuterLoopParams params() {
+  return {.kp_theta = -0.002, .ki_theta = -0.0001, .kd_theta = -0.01, .gamma_min_rad = -0.1,
+          .gamma_max_rad = 0.1, .kp_phi = -1.0, .ki_phi = -0.01, .kd_phi = 0.0, .phi_max_rad = 0.44};
+}
+
+TEST(OuterLoop, PaperSignsClimbWhenLowAndTurnRightTowardAHeadingToTheRight) {
+  OuterLoop loop(params());
+  const OuterLoopCommand c = loop.step(0.1, 970.0, 980.0, 3.0, 3.1, 0.05, 92.6);
+  EXPECT_NEAR(c.theta_ref_rad, 0.05 + 0.002 * 10.0 + 0.0001 * 10.0 * 0.1, 1e-12);  // eq. 1, first step no D
+  EXPECT_NEAR(c.phi_ref_rad, 0.1 + 0.01 * 0.1 * 0.1, 1e-12);                       // eq. 2
+  EXPECT_DOUBLE_EQ(c.V_tas_ref_mps, 92.6);
+}
+
+TEST(OuterLoop, LimitsBoundFlightPathAndBankAndTheAlphaTermRidesOnTop) {
+  OuterLoop loop(params());
+  OuterLoopCommand c{};
+  for (int k = 0; k < 600; ++k) c = loop.step(0.1, 980.0, 100.0, 0.0, 2.0, 0.08, 92.6);
+  EXPECT_DOUBLE_EQ(c.theta_ref_rad, 0.08 - 0.1);
+  EXPECT_DOUBLE_EQ(c.phi_ref_rad, 0.44);
+  // anti-windup: once at the new altitude and heading the commands leave their limits at once
+  c = loop.step(0.1, 100.0, 100.0, 2.0, 2.0, 0.08, 92.6);
+  EXPECT_GT(c.theta_ref_rad, 0.08 - 0.1);
+  EXPECT_LT(c.phi_ref_rad, 0.44);
+}
+
+}  // namespace
+}  // namespace b747::control
