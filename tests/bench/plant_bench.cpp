@@ -1,0 +1,96 @@
+// Cost of the plant: one right-hand-side evaluation (CVODE calls it a few times per 0.01 s tick),
+// a 300 s open-loop flight with plain fixed-step RK4 at 100 Hz for orientation (the app's CVODE
+// run is measured by the lead's loop benchmark), trim and linearisation.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "aircraft/linearize.h"
+#include "aircraft/plant.h"
+#include "aircraft/trim.h"
+#include "app/config_reader.h"
+
+namespace b747::aircraft {
+namespace {
+
+const Model& model() {
+  static const Model m = build_model(
+      app::load_config<AircraftParams>(std::string(B747SIM_SOURCE_DIR) + "/config/b747_100_200.yaml"));
+  return m;
+}
+
+TrimSpec paper_condition() {
+  TrimSpec s;
+  s.h_m = 980.0;
+  s.V_tas_mps = 92.6;
+  s.heading_deg = 180.0;
+  s.flap_deg = 20.0;
+  return s;
+}
+
+const TrimResult& trimmed() {
+  static const TrimResult t = trim(model(), make_data(model()), paper_condition());
+  return t;
+}
+
+void BM_PlantDerivatives(benchmark::State& state) {
+  const Data d = make_data(model());
+  State x = trimmed().x;
+  State xdot{};
+  Gust gust;
+  gust.velocity_b_mps = Eigen::Vector3d(0.5, -0.3, 0.8);
+  double t = 0;
+  for (auto _ : state) {
+    x[kW] += 1e-9;  // a different state each call
+    benchmark::DoNotOptimize(derivatives(model(), d, t, x.data(), trimmed().u, gust, xdot.data()));
+    benchmark::DoNotOptimize(xdot.data());
+    t += 1e-3;
+  }
+}
+BENCHMARK(BM_PlantDerivatives);
+
+// 300 s at 100 Hz, RK4 (4 evaluations per tick), an elevator doublet to leave the trim.
+void BM_OpenLoop300sRk4(benchmark::State& state) {
+  const Data d = make_data(model());
+  for (auto _ : state) {
+    State x = trimmed().x;
+    Commands u = trimmed().u;
+    const double dt = 0.01;
+    State k1{}, k2{}, k3{}, k4{}, tmp{};
+    for (int n = 0; n < 30000; ++n) {
+      const double t = n * dt;
+      const double de = (t > 10 && t < 12) ? 0.02 : (t >= 12 && t < 14) ? -0.02 : 0.0;
+      for (Control e : {Control::right_inner_elevator, Control::left_inner_elevator,
+                        Control::right_outer_elevator, Control::left_outer_elevator})
+        u[e] = trimmed().u[e] + de;
+      derivatives(model(), d, t, x.data(), u, Gust{}, k1.data());
+      for (std::size_t i = 0; i < kNumStates; ++i) tmp[i] = x[i] + 0.5 * dt * k1[i];
+      derivatives(model(), d, t + 0.5 * dt, tmp.data(), u, Gust{}, k2.data());
+      for (std::size_t i = 0; i < kNumStates; ++i) tmp[i] = x[i] + 0.5 * dt * k2[i];
+      derivatives(model(), d, t + 0.5 * dt, tmp.data(), u, Gust{}, k3.data());
+      for (std::size_t i = 0; i < kNumStates; ++i) tmp[i] = x[i] + dt * k3[i];
+      derivatives(model(), d, t + dt, tmp.data(), u, Gust{}, k4.data());
+      for (std::size_t i = 0; i < kNumStates; ++i) x[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    }
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["real_time_factor"] =
+      benchmark::Counter(300.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OpenLoop300sRk4)->Unit(benchmark::kMillisecond);
+
+void BM_Trim(benchmark::State& state) {
+  const Data d = make_data(model());
+  for (auto _ : state) benchmark::DoNotOptimize(trim(model(), d, paper_condition()));
+}
+BENCHMARK(BM_Trim)->Unit(benchmark::kMicrosecond);
+
+void BM_Linearize(benchmark::State& state) {
+  const Data d = make_data(model());
+  for (auto _ : state) benchmark::DoNotOptimize(linearize(model(), d, trimmed().x, trimmed().u));
+}
+BENCHMARK(BM_Linearize)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace b747::aircraft
+BENCHMARK_MAIN();
