@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "aircraft/aerodynamics.h"
@@ -488,6 +489,47 @@ TEST(AircraftConfig, RightEnginesSeparate) {
               0.5 * (t2.u[Control::left_inner_aileron] - t2.u[Control::right_inner_aileron]) / kDeg,
               t2.u[Control::upper_rudder] / kDeg, t2.beta_rad / kDeg);
   EXPECT_GT(t2.epr, t.epr);
+}
+
+TEST(AircraftConfig, DerivativesReportBadInputsInsteadOfThrowing) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  State xdot{};
+  State x = t.x;
+  x[kQ] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(derivatives(model(), d, 0.0, x.data(), t.u, Gust{}, xdot.data()), Status::non_finite_input);
+  for (double v : xdot) EXPECT_EQ(v, 0.0);
+  Commands u = t.u;
+  u[Control::engine_2] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(derivatives(model(), d, 0.0, t.x.data(), u, Gust{}, xdot.data()), Status::non_finite_input);
+  x = t.x;
+  x[kW] = x[kU];  // alpha 45 deg
+  EXPECT_EQ(derivatives(model(), d, 0.0, x.data(), t.u, Gust{}, xdot.data()), Status::out_of_envelope);
+  for (double v : xdot) EXPECT_TRUE(std::isfinite(v));
+  x = t.x;
+  for (std::size_t i = kQuatW; i <= kQuatZ; ++i) x[i] = 0.0;
+  EXPECT_EQ(derivatives(model(), d, 0.0, x.data(), t.u, Gust{}, xdot.data()), Status::non_finite_input);
+  Gust g;
+  g.velocity_b_mps = Eigen::Vector3d(0, 0, -60);  // a 60 m/s updraft (z down): alpha 36 deg
+  EXPECT_EQ(derivatives(model(), d, 0.0, t.x.data(), t.u, g, xdot.data()), Status::out_of_envelope);
+}
+
+// A head-on gust of the same speed as a body velocity change gives the same aerodynamics: the
+// plant sees only the air-relative velocity.
+TEST(AircraftConfig, GustActsThroughTheAirRelativeVelocity) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  Gust g;
+  g.velocity_b_mps = Eigen::Vector3d(-3.0, 1.0, -2.0);
+  State x = t.x;
+  x[kU] -= g.velocity_b_mps.x();
+  x[kV] -= g.velocity_b_mps.y();
+  x[kW] -= g.velocity_b_mps.z();
+  const FlightState a = observe(model(), d, t.x.data(), g), b = observe(model(), d, x.data());
+  EXPECT_NEAR(a.alpha_rad, b.alpha_rad, 1e-15);
+  EXPECT_NEAR(a.beta_rad, b.beta_rad, 1e-15);
+  EXPECT_NEAR(a.V_tas_mps, b.V_tas_mps, 1e-12);
+  EXPECT_GT(a.alpha_rad, t.alpha_rad);  // air moving up (negative z) raises alpha
 }
 
 }  // namespace

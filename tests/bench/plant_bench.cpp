@@ -3,12 +3,28 @@
 // run is measured by the lead's loop benchmark), trim and linearisation.
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <cstdlib>
+#include <new>
 #include <string>
 
 #include "aircraft/linearize.h"
 #include "aircraft/plant.h"
 #include "aircraft/trim.h"
 #include "app/config_reader.h"
+
+// Every heap allocation of this executable is counted: the derivatives must make none.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace b747::aircraft {
 namespace {
@@ -40,12 +56,15 @@ void BM_PlantDerivatives(benchmark::State& state) {
   Gust gust;
   gust.velocity_b_mps = Eigen::Vector3d(0.5, -0.3, 0.8);
   double t = 0;
+  const TrimResult& trim_point = trimmed();
+  const long before = g_allocations.load();
   for (auto _ : state) {
     x[kW] += 1e-9;  // a different state each call
-    benchmark::DoNotOptimize(derivatives(model(), d, t, x.data(), trimmed().u, gust, xdot.data()));
+    benchmark::DoNotOptimize(derivatives(model(), d, t, x.data(), trim_point.u, gust, xdot.data()));
     benchmark::DoNotOptimize(xdot.data());
     t += 1e-3;
   }
+  if (g_allocations.load() != before) state.SkipWithError("derivatives() allocated on the heap");
 }
 BENCHMARK(BM_PlantDerivatives);
 
