@@ -532,5 +532,27 @@ TEST(AircraftConfig, GustActsThroughTheAirRelativeVelocity) {
   EXPECT_GT(a.alpha_rad, t.alpha_rad);  // air moving up (negative z) raises alpha
 }
 
+TEST(AircraftConfig, PaperConditionModesAreNamedAndStable) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  const LinearModel lin = linearize(model(), d, t.x, t.u);
+  EXPECT_EQ(lin.A.rows(), static_cast<Eigen::Index>(kNumLinearStates));
+  EXPECT_EQ(lin.B.cols(), static_cast<Eigen::Index>(kNumControls));
+  EXPECT_EQ(lin.C.rows(), static_cast<Eigen::Index>(kNumOutputs));
+  EXPECT_LT(lin.max_step_disagreement, 1e-4);
+  // C picks the Table 2 outputs: theta from theta, h from h, psi from psi despite 180 deg.
+  EXPECT_NEAR(lin.C(1, 7), 1.0, 1e-6);
+  EXPECT_NEAR(lin.C(2, 8), 1.0, 1e-6);
+  EXPECT_NEAR(lin.C(6, 11), 1.0, 1e-6);
+  for (const Mode& m : rigid_body_modes(lin)) {
+    std::printf("paper condition %-12s lambda %9.5f %+9.5fi  wn %.4f  zeta %.4f  tau %.2f s\n", mode_name(m.kind),
+                m.eigenvalue.real(), m.eigenvalue.imag(), m.wn_radps, m.zeta, m.time_constant_s);
+    EXPECT_NE(m.kind, ModeKind::other);
+    if (m.kind != ModeKind::spiral) {
+      EXPECT_LT(m.eigenvalue.real(), 0.0) << mode_name(m.kind);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace b747::aircraft
