@@ -1,9 +1,10 @@
 # Boeing 747-100/200 plant (b747::aircraft::AircraftParams).
 #
-# Every number cites its source as "§<section> [tag]" of docs/.. shared reference
-# b747-data.md (tags: [S] public NASA/FAA document, [T] digitised plot, [H] hobby/flight-sim
-# value used as a labelled fallback, [D] derived by us from [S] data), or says "synthesised" and
-# why. Degrees where a key says _deg; SI otherwise. Surface sign: trailing edge down positive
+# Every number cites its source as "§<section> [tag]" of the project's reference note
+# b747-data.md (shared/reference; tags: [S] public NASA/FAA document, [T] digitised plot, [H]
+# hobby/flight-sim value used as a labelled fallback, [D] derived by us from [S] data), the paper
+# (Hallouzi & Verhaegen 2008, by section), or says "synthesised" and why. Model description and
+# the choices behind the data: docs/aircraft-model.md. Degrees where a key says _deg; SI otherwise. Surface sign: trailing edge down positive
 # (ailerons, elevators, stabiliser, flaps), panel up (spoilers), trailing edge left (rudders, as
 # CR-2144 Appendix A: positive rudder gives a negative yawing moment).
 name: Boeing 747-100/200, CR-2144 low-speed data
