@@ -554,5 +554,35 @@ TEST(AircraftConfig, PaperConditionModesAreNamedAndStable) {
   }
 }
 
+// Scenario files describe faults and trims through the same reader.
+TEST(AircraftConfig, FaultAndTrimSpecsReadFromYaml) {
+  const FaultSpec f = app::decode<FaultSpec>(
+      app::parse_document("kind: runaway\ncontrols: [upper_rudder, lower_rudder]\ntarget_deg: -25\nrate_deg_s: 50\n",
+                          "fault.yaml"),
+      "fault.yaml");
+  EXPECT_EQ(f.kind, FaultKind::runaway);
+  EXPECT_EQ(f.controls, (std::vector<std::string>{"upper_rudder", "lower_rudder"}));
+  EXPECT_EQ(f.target_deg, -25.0);
+  EXPECT_EQ(f.rate_deg_s, 50.0);
+  const FaultSpec lock = app::decode<FaultSpec>(
+      app::parse_document("kind: lock_in_place\ncontrols: [right_inner_elevator]\nposition_deg: 2.33\n", "lock.yaml"),
+      "lock.yaml");
+  EXPECT_EQ(lock.position_deg, 2.33);
+  EXPECT_TRUE(std::isnan(app::decode<FaultSpec>(app::parse_document("kind: float\ncontrols: [stabilizer]\n", "f.yaml"),
+                                                "f.yaml")
+                             .position_deg));
+  EXPECT_THROW(app::decode<FaultSpec>(app::parse_document("kind: runaway\ncontrols: [upper_rudder]\n", "bad.yaml"),
+                                      "bad.yaml"),
+               app::ConfigError);  // a runaway needs its rate
+  const TrimSpec t = app::decode<TrimSpec>(
+      app::parse_document("h_m: 980\nV_tas_mps: 92.6\nheading_deg: 180\nflap_deg: 20\ngear_down: false\n"
+                          "turn_rate_deg_s: 1.5\nlateral: wings_level\n",
+                          "trim.yaml"),
+      "trim.yaml");
+  EXPECT_EQ(t.turn_rate_deg_s, 1.5);
+  EXPECT_EQ(t.lateral, LateralTrim::wings_level);
+  EXPECT_EQ(t.pitch_surface, PitchTrimSurface::stabilizer);
+}
+
 }  // namespace
 }  // namespace b747::aircraft

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <string>
@@ -12,6 +13,7 @@
 #include "aircraft/plant.h"
 #include "aircraft/trim.h"
 #include "app/config_reader.h"
+#include "app/cvode_integrator.h"
 
 // Every heap allocation of this executable is counted: the derivatives must make none.
 namespace {
@@ -101,6 +103,60 @@ void BM_OpenLoop300sRk4(benchmark::State& state) {
       benchmark::Counter(300.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OpenLoop300sRk4)->Unit(benchmark::kMillisecond);
+
+// The plant as CVODE sees it: commands held between ticks.
+class PlantSystem : public app::OdeSystem {
+ public:
+  PlantSystem(const Model& m, const Data& d, const Commands& u) : m_(m), d_(d), u_(u) {}
+  int size() const override { return static_cast<int>(kNumStates); }
+  int derivatives(double t, const double* x, double* xdot) noexcept override {
+    last_ = aircraft::derivatives(m_, d_, t, x, u_, Gust{}, xdot);
+    return last_ == Status::ok ? 0 : 1;
+  }
+  const char* failure_reason() const noexcept override { return describe(last_); }
+  Commands& commands() { return u_; }
+
+ private:
+  const Model& m_;
+  const Data& d_;
+  Commands u_;
+  Status last_ = Status::ok;
+};
+
+// For orientation only (the lead's loop benchmark measures the app's run): 300 s at 100 Hz with
+// BDF (arg 1 = 0) or Adams with fixed-point iteration (arg 1 = 1) at relative tolerance 10^-arg 0,
+// the same elevator doublet, re-initialised when it steps.
+void BM_OpenLoop300sCvode(benchmark::State& state) {
+  const Data d = make_data(model());
+  app::IntegratorSettings settings;
+  settings.relative_tol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  settings.absolute_tol = 1e-8;
+  settings.method = state.range(1) ? app::IntegrationMethod::adams : app::IntegrationMethod::bdf;
+  long rhs = 0;
+  for (auto _ : state) {
+    PlantSystem plant(model(), d, trimmed().u);
+    app::CvodeIntegrator cvode(plant, settings, 0.0, trimmed().x.data());
+    double held = 0.0;
+    for (int n = 0; n < 30000; ++n) {
+      const double t = n * 0.01;
+      const double de = (t > 10 && t < 12) ? 0.02 : (t >= 12 && t < 14) ? -0.02 : 0.0;
+      if (de != held) {
+        held = de;
+        for (Control e : {Control::right_inner_elevator, Control::left_inner_elevator,
+                          Control::right_outer_elevator, Control::left_outer_elevator})
+          plant.commands()[e] = trimmed().u[e] + de;
+        cvode.reinit(t, cvode.state());
+      }
+      cvode.advance_to(t + 0.01);
+    }
+    rhs = cvode.stats().rhs_evaluations;
+    benchmark::DoNotOptimize(cvode.state());
+  }
+  state.counters["rhs_per_run"] = static_cast<double>(rhs);
+  state.counters["real_time_factor"] =
+      benchmark::Counter(300.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OpenLoop300sCvode)->Args({6, 0})->Args({8, 0})->Args({6, 1})->Args({8, 1})->Unit(benchmark::kMillisecond);
 
 void BM_Trim(benchmark::State& state) {
   const Data d = make_data(model());

@@ -23,10 +23,10 @@ struct TrimSpec {
   double turn_rate_deg_s = 0;     // right turn positive
   double flap_deg = 0;            // inner and outer flaps
   bool gear_down = false;
-  PitchTrimSurface pitch_surface = PitchTrimSurface::stabilizer;
+  PitchTrimSurface pitch_surface = PitchTrimSurface::stabilizer;  // default: stabiliser trims
   double elevator_deg = 0;        // held when the stabiliser trims
   double stabilizer_deg = 0;      // held when the elevators trim
-  LateralTrim lateral = LateralTrim::zero_sideslip;
+  LateralTrim lateral = LateralTrim::zero_sideslip;  // default: coordinated
   double tolerance = 1e-8;        // on the 6 body accelerations and the flight-path residual
   int max_iterations = 50;
 
@@ -38,11 +38,11 @@ struct TrimSpec {
     v.optional("turn_rate_deg_s", turn_rate_deg_s, -10.0, 10.0);
     v.field("flap_deg", flap_deg, 0.0, 30.0);
     v.field("gear_down", gear_down);
-    v.choice("pitch_surface", pitch_surface,
+    v.optional_choice("pitch_surface", pitch_surface,
              {{"stabilizer", PitchTrimSurface::stabilizer}, {"elevator", PitchTrimSurface::elevator}});
     v.optional("elevator_deg", elevator_deg, -30.0, 30.0);
     v.optional("stabilizer_deg", stabilizer_deg, -15.0, 5.0);
-    v.choice("lateral", lateral,
+    v.optional_choice("lateral", lateral,
              {{"zero_sideslip", LateralTrim::zero_sideslip}, {"wings_level", LateralTrim::wings_level}});
     v.optional("tolerance", tolerance, 1e-14, 1e-3);
     v.optional("max_iterations", max_iterations, 1, 1000);
