@@ -94,9 +94,12 @@ Status derivatives(const Model& m, const Data& d, double t_s, const double* x, c
   const Eigen::Vector3d v_air = k.v_b - gust.velocity_b_mps;
   const double Vxz2 = v_air.x() * v_air.x() + v_air.z() * v_air.z();
   const Eigen::Vector3d& Fa = aero.force_per_alphadot;
-  const double alphadot0 = (v_air.x() * a0.z() - v_air.z() * a0.x()) / Vxz2;
-  const double loop = (v_air.x() * Fa.z() - v_air.z() * Fa.x()) / (mass * Vxz2);
-  const double alphadot = alphadot0 / (1.0 - loop);
+  double alphadot = 0.0;  // undefined when the air comes from straight abeam
+  if (Vxz2 > 1e-6) {
+    const double alphadot0 = (v_air.x() * a0.z() - v_air.z() * a0.x()) / Vxz2;
+    const double loop = (v_air.x() * Fa.z() - v_air.z() * Fa.x()) / (mass * Vxz2);
+    alphadot = alphadot0 / (1.0 - loop);
+  }
   const Eigen::Vector3d F = F0 + alphadot * Fa;
   const Eigen::Vector3d M = M0 + alphadot * (aero.moment_per_alphadot + arm_ref.cross(Fa));
   rigid_body_derivatives(d.mass, x, F, M, xdot);

@@ -509,6 +509,11 @@ TEST(AircraftConfig, DerivativesReportBadInputsInsteadOfThrowing) {
   x = t.x;
   for (std::size_t i = kQuatW; i <= kQuatZ; ++i) x[i] = 0.0;
   EXPECT_EQ(derivatives(model(), d, 0.0, x.data(), t.u, Gust{}, xdot.data()), Status::non_finite_input);
+  x = t.x;
+  x[kU] = x[kW] = 0.0;
+  x[kV] = 90.0;  // air straight from abeam: alpha-rate undefined, still finite derivatives
+  EXPECT_EQ(derivatives(model(), d, 0.0, x.data(), t.u, Gust{}, xdot.data()), Status::out_of_envelope);
+  for (double v : xdot) EXPECT_TRUE(std::isfinite(v));
   Gust g;
   g.velocity_b_mps = Eigen::Vector3d(0, 0, -60);  // a 60 m/s updraft (z down): alpha 36 deg
   EXPECT_EQ(derivatives(model(), d, 0.0, t.x.data(), t.u, g, xdot.data()), Status::out_of_envelope);

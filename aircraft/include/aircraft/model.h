@@ -37,8 +37,9 @@ struct AeroSet {
   double operator[](Aero a) const { return c[static_cast<std::size_t>(a)]; }
 };
 
-// Rotates a stability-axis lateral derivative set (at alpha_ref) into body axes and derives the
-// drag polar; exposed for the tests that check the rotation against CR-2144 Table IX-8.
+// One published condition as a body-axis set: the stability-axis lateral derivatives (at
+// alpha_ref) rotated into body axes, the drag polar through CD and CD_alpha, the stabiliser
+// effectiveness from the elevator's (C_ds = C_de / tau).
 AeroSet body_axis_aero_set(const AeroPointParams& p, double stabilizer_elevator_tau);
 
 struct SpoilerPanel {
