@@ -589,5 +589,51 @@ TEST(AircraftConfig, FaultAndTrimSpecsReadFromYaml) {
   EXPECT_EQ(t.pitch_surface, PitchTrimSurface::stabilizer);
 }
 
+// The linearised nonlinear model against CR-2144's dimensional derivatives at FC2, body axes
+// (Table IX-4 and the primed Table IX-8, b747-data.md §4 [S]), in the state-space form with the
+// w-dot terms moved to the left: dw'/dw = Z_w / (1 - Z_wdot) etc.
+TEST(AircraftConfig, Fc2LinearisationReproducesTableIX4AndIX8) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, level(0.0, 278.0 * kFt, 20.0, false));
+  const LinearModel lin = linearize(model(), d, t.x, t.u);
+  const auto A = [&](Eigen::Index row, Control c) { return lin.A(row, static_cast<Eigen::Index>(kNumRigidStates + index(c))); };
+  const Eigen::Index v = 1, w = 2, p = 3, q = 4, r = 5;
+  const double V = 278.0 * kFt, U0 = 278.0 * std::cos(5.7 * kDeg);  // ft/s for the table side
+  const double Zwd = 0.0338, Mwd = -0.000240, Zw = -0.613, Mw = -0.00193, Mq = -0.437, Zq = -7.58;
+  const double Zde = -9.73, Mde = -0.574;
+  const double elevator_w = A(w, Control::right_inner_elevator) + A(w, Control::left_inner_elevator) +
+                            A(w, Control::right_outer_elevator) + A(w, Control::left_outer_elevator);
+  const double elevator_q = A(q, Control::right_inner_elevator) + A(q, Control::left_inner_elevator) +
+                            A(q, Control::right_outer_elevator) + A(q, Control::left_outer_elevator);
+  const auto aileron = [&](Eigen::Index row) {  // per rad of delta_a = left - right
+    return 0.5 * (A(row, Control::left_inner_aileron) + A(row, Control::left_outer_aileron) -
+                  A(row, Control::right_inner_aileron) - A(row, Control::right_outer_aileron));
+  };
+  struct Row { const char* what; double model, table; };
+  const Row rows[] = {
+      {"Z_w/(1-Z_wd)", lin.A(w, w), Zw / (1 - Zwd)},
+      {"M_w + M_wd Z_w'", lin.A(q, w) * kFt, Mw + Mwd * Zw / (1 - Zwd)},
+      {"M_q + M_wd (Z_q+U0)'", lin.A(q, q), Mq + Mwd * (Zq + U0) / (1 - Zwd)},
+      {"Z_de'", elevator_w / kFt, Zde / (1 - Zwd)},
+      {"M_de'", elevator_q, Mde + Mwd * Zde / (1 - Zwd)},
+      {"L'_beta", lin.A(p, v) * V, -1.63},
+      {"N'_beta", lin.A(r, v) * V, 0.247},
+      {"L'_p", lin.A(p, p), -1.10},
+      {"N'_p", lin.A(r, p), -0.125},
+      {"L'_r", lin.A(p, r), 0.198},
+      {"N'_r", lin.A(r, r), -0.229},
+      {"L'_da", aileron(p), 0.318},
+      {"N'_da", aileron(r), 0.0300},
+      {"L'_dr", A(p, Control::upper_rudder) + A(p, Control::lower_rudder), 0.110},
+      {"N'_dr", A(r, Control::upper_rudder) + A(r, Control::lower_rudder), -0.233},
+      {"Y_v", lin.A(v, v), -0.0997},
+  };
+  for (const Row& row : rows) {
+    std::printf("%-22s model %10.5f  CR-2144 %10.5f  (%+.1f %%)\n", row.what, row.model, row.table,
+                100 * (row.model / row.table - 1));
+    EXPECT_NEAR(row.model, row.table, 0.02 * std::fabs(row.table)) << row.what;
+  }
+}
+
 }  // namespace
 }  // namespace b747::aircraft
