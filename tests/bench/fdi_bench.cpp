@@ -1,0 +1,71 @@
+// Cost of one 10 Hz classifier step for the whole bank at the 747's sizes: a 12-state
+// longitudinal+lateral model, 7 outputs, nominal + elevator lock + stabilizer runaway + aileron
+// lock (16 states with the augmented stuck positions and the runaway rate).
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "../fdi/linear_test_systems.h"
+#include "fdi/classifier.h"
+
+namespace b747::fdi {
+namespace {
+
+ClassifierParams bench_params() {
+  ClassifierParams p;
+  p.sample_time_s = testing::kDt;
+  p.weight_floor = 1e-4;
+  p.onset_probability = 1e-4;
+  p.recovery_probability = 1e-4;
+  p.weight_threshold = 0.9;
+  p.anticipated_dwell_s = 1;
+  p.nis_window_s = 2;
+  p.nis_false_alarm_probability = 1e-4;
+  p.unanticipated_dwell_s = 3;
+  return p;
+}
+
+// Inputs 0..2 stand for the elevator, stabilizer and aileron groups; the others are healthy.
+void ClassifierStep(benchmark::State& state) {
+  const auto num_inputs = static_cast<Eigen::Index>(state.range(0));
+  const NominalModel plant = testing::random_plant(12, num_inputs, 7, 3);
+  auto unit = [&](Eigen::Index i) {
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(num_inputs);
+    d[i] = 1;
+    return d;
+  };
+  const std::vector<InputFault> faults{{"elevator_lock", unit(0), StuckDynamics::lock},
+                                       {"stabilizer_runaway", unit(1), StuckDynamics::runaway},
+                                       {"aileron_lock", unit(2), StuckDynamics::lock}};
+  FaultModelParams fp;
+  fp.surface_tracking_std = 0.01;
+  fp.lock_walk_std_per_sqrt_s = 1e-4;
+  fp.runaway_rate_std_per_s = 0.01;
+  fp.runaway_rate_walk_std_per_s_sqrt_s = 1e-3;
+  Classifier classifier(build_fault_model_set(plant, faults, fp, testing::kDt), bench_params());
+
+  testing::PlantSimulator simulator(plant, 4);
+  testing::StepExcitation excitation(num_inputs, 5);
+  const int samples = 1000;
+  std::vector<Eigen::VectorXd> u, y;
+  for (int k = 0; k < samples; ++k) {
+    u.push_back(excitation.next());
+    y.push_back(simulator.step(u.back()));
+  }
+  std::size_t k = 0;
+  double t = 0;
+  for (auto _ : state) {
+    classifier.step(t, y[k], u[k]);
+    benchmark::DoNotOptimize(classifier.weights().data());
+    k = (k + 1) % u.size();
+    t += testing::kDt;
+  }
+  state.counters["states"] = static_cast<double>(classifier.imm().models().num_states());
+  state.counters["models"] = static_cast<double>(classifier.imm().num_models());
+}
+BENCHMARK(ClassifierStep)->Arg(4)->Arg(8)->Arg(30)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace b747::fdi
+
+BENCHMARK_MAIN();
