@@ -17,6 +17,14 @@ using testing::run_scenario;
 
 constexpr double kFaultTime_s = 20;
 
+// One line per scenario for the record in docs/fdi.md.
+void report(const char* scenario, const Outcome& out) {
+  std::cout << "[ outcome  ] " << scenario << ": first declaration " << out.first.value << " at "
+            << out.first_time_s - kFaultTime_s << " s after onset, final " << out.final.value
+            << "; parameters " << out.parameters.transpose() << " (std "
+            << out.parameter_std.transpose() << ")\n";
+}
+
 TEST(Classifier, LockAtUnknownAngleIsClassifiedAndItsAngleEstimated) {
   const NominalModel plant = testing::test_plant();
   const ModelSet set = testing::test_model_set(plant);
@@ -26,6 +34,7 @@ TEST(Classifier, LockAtUnknownAngleIsClassifiedAndItsAngleEstimated) {
     if (t > kFaultTime_s) e[0] = stuck;
     return e;
   });
+  report("lock_0 at 0.37", out);
   EXPECT_EQ(out.first, FaultMode{1});
   EXPECT_EQ(out.final, FaultMode{1});
   EXPECT_GT(out.first_time_s, kFaultTime_s);
@@ -47,6 +56,7 @@ TEST(Classifier, AntisymmetricPairLockIsClassifiedAndItsAngleEstimated) {
     }
     return e;
   });
+  report("pair 1/2 at -0.21/+0.21", out);
   EXPECT_EQ(out.first, FaultMode{2});
   EXPECT_EQ(out.final, FaultMode{2});
   EXPECT_LT(out.first_time_s, kFaultTime_s + 6);
@@ -68,6 +78,7 @@ TEST(Classifier, RunawayToAStopIsClassifiedAndNotEscalated) {
     }
     return e;
   });
+  report("runaway_3 0.15/s to 2", out);
   EXPECT_EQ(out.first, FaultMode{3});
   EXPECT_EQ(out.final, FaultMode{3});
   EXPECT_LT(out.first_time_s, kFaultTime_s + 8);
@@ -86,6 +97,7 @@ TEST(Classifier, UnmodelledStuckInputIsUnanticipated) {
     if (t > kFaultTime_s) e[4] = 0.8;
     return e;
   });
+  report("input 4 stuck at 0.8", out);
   EXPECT_EQ(out.first, FaultMode{FaultMode::kUnanticipated});
   EXPECT_GT(out.first_time_s, kFaultTime_s);
   EXPECT_LT(out.first_time_s, kFaultTime_s + 8);
@@ -99,6 +111,7 @@ TEST(Classifier, GainSignFlipIsUnanticipated) {
     if (t > kFaultTime_s) e[0] = -u[0];
     return e;
   });
+  report("input 0 gain sign flip", out);
   EXPECT_EQ(out.first, FaultMode{FaultMode::kUnanticipated});
   EXPECT_GT(out.first_time_s, kFaultTime_s);
   EXPECT_LT(out.first_time_s, kFaultTime_s + 8);
