@@ -56,6 +56,20 @@ Classifier::Classifier(ModelSet set, const ClassifierParams& params)
   dy_.resize(models.num_outputs());
 }
 
+void Classifier::reset() {
+  imm_.reset();
+  nis_history_.setZero();
+  nis_window_.setZero();
+  parameters_.setZero();
+  samples_ = 0;
+  candidate_ = 0;
+  candidate_steps_ = 0;
+  unexplained_steps_ = 0;
+  mode_ = FaultMode{};
+  mode_time_s_ = std::numeric_limits<double>::quiet_NaN();
+  time_s_ = std::numeric_limits<double>::quiet_NaN();
+}
+
 void Classifier::step(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y_meas,
                       const Eigen::Ref<const Eigen::VectorXd>& u_held) {
   const ModelSet& models = imm_.models();

@@ -66,17 +66,25 @@ Imm::Imm(ModelSet set, const Eigen::MatrixXd& transition, double weight_floor)
   }
   for (Eigen::Index j = 0; j < N; ++j) {
     filters_.emplace_back(n, set_.num_outputs());
-    filters_.back().set(set_.x0, set_.P0);
     mixed_x_.emplace_back(n);
     mixed_P_.emplace_back(n, n);
   }
-  weights_ = Eigen::VectorXd::Constant(N, weight_floor_);
-  weights_[0] = 1 - static_cast<double>(N - 1) * weight_floor_;
-  predicted_weights_ = weights_;
-  nis_ = Eigen::VectorXd::Zero(N);
-  log_likelihoods_ = Eigen::VectorXd::Zero(N);
+  weights_.resize(N);
+  predicted_weights_.resize(N);
+  nis_.resize(N);
+  log_likelihoods_.resize(N);
   mixing_.resize(N, N);
   difference_.resize(n);
+  reset();
+}
+
+void Imm::reset() {
+  for (KalmanFilter& f : filters_) f.set(set_.x0, set_.P0);
+  weights_.setConstant(weight_floor_);
+  weights_[0] = 1 - static_cast<double>(num_models() - 1) * weight_floor_;
+  predicted_weights_ = weights_;
+  nis_.setZero();
+  log_likelihoods_.setZero();
 }
 
 void Imm::mix() {

@@ -56,6 +56,9 @@ class Classifier {
   // Throws std::invalid_argument for an inconsistent model set or parameters.
   Classifier(ModelSet set, const ClassifierParams& params);
 
+  // Back to the state of construction: nominal, no declaration, empty windows. No allocation.
+  void reset();
+
   // One 10 Hz tick at time t_s: y_meas the measured outputs now, u_held the commands held over
   // the interval that ends now (absolute values; the operating point is subtracted here).
   void step(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y_meas,

@@ -26,6 +26,9 @@ class Imm {
   // the nominal weight 1 − (N−1)·floor.
   Imm(ModelSet set, const Eigen::MatrixXd& transition, double weight_floor);
 
+  // Back to the initial condition of construction (every filter at x0, P0). No allocation.
+  void reset();
+
   // One sample: du the input deviation held since the previous sample, dy the output deviation
   // measured now.
   void step(const Eigen::Ref<const Eigen::VectorXd>& du, const Eigen::Ref<const Eigen::VectorXd>& dy);
