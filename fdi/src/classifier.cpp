@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <utility>
 
@@ -78,6 +79,7 @@ void Classifier::step(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y_mea
   }
   time_s_ = t_s;
   dy_ = y_meas - models.y_op;
+  for (const Eigen::Index i : models.wrapped_outputs) dy_[i] = std::remainder(dy_[i], 2 * std::numbers::pi);
   du_ = u_held - models.u_op;
   imm_.step(du_, dy_);
 

@@ -64,6 +64,7 @@ Imm::Imm(ModelSet set, const Eigen::MatrixXd& transition, double weight_floor)
   if (!(weight_floor_ > 0) || static_cast<double>(N) * weight_floor_ >= 1) {
     throw std::invalid_argument("Imm: weight floor must be in (0, 1/N)");
   }
+  filters_.reserve(static_cast<std::size_t>(N));
   for (Eigen::Index j = 0; j < N; ++j) {
     filters_.emplace_back(n, set_.num_outputs());
     mixed_x_.emplace_back(n);

@@ -6,6 +6,21 @@
 
 namespace b747::fdi {
 
+Eigen::MatrixXd steady_state_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
+                                        const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
+  const LinearModel model{"", A, Eigen::MatrixXd::Zero(A.rows(), 1), C, Q, {}};
+  KalmanFilter filter(A.rows(), C.rows());
+  filter.set(Eigen::VectorXd::Zero(A.rows()), Q + Eigen::MatrixXd::Identity(A.rows(), A.rows()) * 1e-12);
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(1), y = Eigen::VectorXd::Zero(C.rows());
+  for (int k = 0; k < 10000; ++k) {
+    const Eigen::MatrixXd previous = filter.P();
+    filter.predict(model, u);
+    filter.update(C, R, y);
+    if ((filter.P() - previous).norm() <= 1e-12 * filter.P().norm()) return filter.P();
+  }
+  throw std::runtime_error("steady_state_covariance: the Riccati recursion did not converge");
+}
+
 KalmanFilter::KalmanFilter(Eigen::Index num_states, Eigen::Index num_outputs)
     : x_(Eigen::VectorXd::Zero(num_states)),
       P_(Eigen::MatrixXd::Identity(num_states, num_states)),
@@ -18,7 +33,9 @@ KalmanFilter::KalmanFilter(Eigen::Index num_states, Eigen::Index num_outputs)
       S_(Eigen::MatrixXd::Identity(num_outputs, num_outputs)),
       K_(num_states, num_outputs),
       KR_(num_states, num_outputs),
-      llt_(num_outputs) {}
+      llt_(num_outputs) {
+  llt_.compute(S_);  // sets the decomposition's status, which copying the filter reads
+}
 
 void KalmanFilter::set(const Eigen::Ref<const Eigen::VectorXd>& x,
                        const Eigen::Ref<const Eigen::MatrixXd>& P) {

@@ -32,6 +32,7 @@ void ModelSet::validate() const {
   require_size(R, p, p, "R");
   require_size(P0, n, n, "P0");
   require(x0.allFinite() && u_op.allFinite() && y_op.allFinite(), "non-finite operating point");
+  for (const Eigen::Index i : wrapped_outputs) require(i >= 0 && i < p, "wrapped output out of range");
   for (const LinearModel& model : models) {
     const std::string name = "model '" + model.label + "' ";
     require_size(model.A, n, n, name + "A");

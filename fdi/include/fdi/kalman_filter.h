@@ -8,6 +8,13 @@
 
 namespace b747::fdi {
 
+// The filtered covariance P of the stationary filter for x⁺ = A x + w, y = C x + v, by iterating
+// the Riccati recursion from Q to convergence (relative 1e-12, at most 10 000 steps): a
+// starting covariance that is already consistent with the noise. Throws std::runtime_error if it
+// does not converge (an undetectable unstable mode).
+Eigen::MatrixXd steady_state_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
+                                        const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
+
 class KalmanFilter {
  public:
   KalmanFilter(Eigen::Index num_states, Eigen::Index num_outputs);

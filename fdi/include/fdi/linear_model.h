@@ -34,6 +34,9 @@ struct ModelSet {
   Eigen::MatrixXd P0;        // its covariance
   Eigen::VectorXd u_op;      // operating-point inputs, subtracted from the measured commands
   Eigen::VectorXd y_op;      // operating-point outputs, subtracted from the measurements
+  // Angle outputs whose deviation is taken the short way round, in (−π, π] (a heading of
+  // 180 deg measured as −179 deg is a deviation of 1 deg).
+  std::vector<Eigen::Index> wrapped_outputs;
 
   Eigen::Index num_states() const { return x0.size(); }
   Eigen::Index num_inputs() const { return u_op.size(); }

@@ -1,0 +1,171 @@
+#include "fdi/b747_models.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "aircraft/sensors.h"
+#include "fdi/discretize.h"
+#include "fdi/kalman_filter.h"
+
+namespace b747::fdi {
+namespace {
+
+using aircraft::Control;
+
+// Linearisation state layout (aircraft/linearize.h): 12 rigid states, then the 30 servos.
+constexpr Eigen::Index kLinU = 0, kLinXNorth = 9, kLinYEast = 10;
+constexpr Eigen::Index kNumGust = 3;
+
+Eigen::MatrixXd rows_cols(const Eigen::MatrixXd& m, const std::vector<Eigen::Index>& rows,
+                          const std::vector<Eigen::Index>& cols) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (std::size_t j = 0; j < cols.size(); ++j) out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = m(rows[i], cols[j]);
+  }
+  return out;
+}
+
+std::vector<Eigen::Index> all(Eigen::Index n) {
+  std::vector<Eigen::Index> v(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = i;
+  return v;
+}
+
+}  // namespace
+
+std::vector<InputFault> b747_faults() {
+  const auto n = static_cast<Eigen::Index>(aircraft::kNumControls);
+  auto at = [](Eigen::VectorXd& g, Control c, double value) {
+    g[static_cast<Eigen::Index>(aircraft::index(c))] = value;
+  };
+  Eigen::VectorXd elevators = Eigen::VectorXd::Zero(n), stabilizer = elevators, ailerons = elevators;
+  for (Control c : {Control::right_inner_elevator, Control::left_inner_elevator,
+                    Control::right_outer_elevator, Control::left_outer_elevator}) {
+    at(elevators, c, 1);
+  }
+  at(stabilizer, Control::stabilizer, 1);
+  // Trailing edge down positive on each surface: a rolling deflection is right = −left.
+  at(ailerons, Control::right_inner_aileron, 1);
+  at(ailerons, Control::left_inner_aileron, -1);
+  at(ailerons, Control::right_outer_aileron, 1);
+  at(ailerons, Control::left_outer_aileron, -1);
+  return {{"elevator_lock", elevators, StuckDynamics::lock},
+          {"stabilizer_runaway", stabilizer, StuckDynamics::runaway},
+          {"aileron_lock", ailerons, StuckDynamics::lock}};
+}
+
+ReducedModel reduce(const aircraft::Model& model, const aircraft::LinearModel& lin,
+                    const B747ModelParams& params) {
+  const Eigen::Index n_full = lin.A.rows();
+  if (n_full != static_cast<Eigen::Index>(aircraft::kNumLinearStates) ||
+      lin.B.cols() != static_cast<Eigen::Index>(aircraft::kNumControls) ||
+      lin.C.rows() != static_cast<Eigen::Index>(aircraft::kNumOutputs)) {
+    throw std::invalid_argument("reduce: linearisation sizes differ from aircraft/linearize.h");
+  }
+  std::vector<bool> held(aircraft::kNumControls, false);
+  for (const std::string& name : params.held_controls) {
+    const auto c = aircraft::control_from_name(name);
+    if (!c) throw std::invalid_argument("held_controls: unknown control '" + name + "'");
+    held[aircraft::index(*c)] = true;
+  }
+
+  ReducedModel reduced;
+  std::vector<Eigen::Index> keep, fast;
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(aircraft::kNumRigidStates); ++i) {
+    if (i == kLinXNorth || i == kLinYEast) continue;
+    keep.push_back(i);
+    reduced.state_names.push_back(lin.state_names[static_cast<std::size_t>(i)]);
+  }
+  for (Control c : aircraft::all_controls()) {
+    const auto i = static_cast<Eigen::Index>(aircraft::kNumRigidStates + aircraft::index(c));
+    if (held[aircraft::index(c)]) continue;
+    if (model.servos[c].time_constant_s < params.static_servo_time_constant_s) {
+      fast.push_back(i);
+    } else {
+      keep.push_back(i);
+      reduced.state_names.push_back(lin.state_names[static_cast<std::size_t>(i)]);
+    }
+  }
+  // The horizontal position must not act on what is kept (no position-dependent wind here).
+  for (const Eigen::Index dropped : {kLinXNorth, kLinYEast}) {
+    double coupling = 0;
+    for (const Eigen::Index r : keep) coupling = std::max(coupling, std::abs(lin.A(r, dropped)));
+    coupling = std::max(coupling, lin.C.col(dropped).cwiseAbs().maxCoeff());
+    if (coupling > 1e-9) throw std::invalid_argument("reduce: the horizontal position acts on the dynamics");
+  }
+
+  // Singular perturbation: fast servos at their quasi-static position
+  // s_f = −A_ff⁻¹ (A_fk x_k + B_f u).
+  const std::vector<Eigen::Index> outputs = all(lin.C.rows()), inputs = all(lin.B.cols());
+  const Eigen::MatrixXd A_kk = rows_cols(lin.A, keep, keep), A_kf = rows_cols(lin.A, keep, fast);
+  const Eigen::MatrixXd A_fk = rows_cols(lin.A, fast, keep), A_ff = rows_cols(lin.A, fast, fast);
+  const Eigen::MatrixXd B_k = rows_cols(lin.B, keep, inputs), B_f = rows_cols(lin.B, fast, inputs);
+  const Eigen::MatrixXd C_k = rows_cols(lin.C, outputs, keep), C_f = rows_cols(lin.C, outputs, fast);
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(A_ff);
+  if (!fast.empty() && !lu.isInvertible()) throw std::invalid_argument("reduce: fast servo block singular");
+  const Eigen::MatrixXd Xk = fast.empty() ? Eigen::MatrixXd(0, keep.size()) : Eigen::MatrixXd(lu.solve(A_fk));
+  const Eigen::MatrixXd Xu = fast.empty() ? Eigen::MatrixXd(0, inputs.size()) : Eigen::MatrixXd(lu.solve(B_f));
+  reduced.A = A_kk - A_kf * Xk;
+  reduced.B = B_k - A_kf * Xu;
+  reduced.C = C_k - C_f * Xk;
+  const Eigen::MatrixXd D = lin.D - C_f * Xu;
+  if (D.cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, reduced.C.cwiseAbs().maxCoeff())) {
+    throw std::invalid_argument("reduce: the outputs read the commands directly (D != 0)");
+  }
+  // A gust changes the air-relative velocity: it acts on the aerodynamic rows as −∂f/∂v_body.
+  // The altitude rate is kinematic (inertial velocity): no gust term.
+  reduced.G = -reduced.A.middleCols(kLinU, kNumGust);
+  for (std::size_t r = 0; r < reduced.state_names.size(); ++r) {
+    if (reduced.state_names[r] == "h_m") reduced.G.row(static_cast<Eigen::Index>(r)).setZero();
+  }
+  return reduced;
+}
+
+ModelSet build_b747_model_set(const aircraft::Model& model, const aircraft::Data& data,
+                              const aircraft::TrimResult& trim, const B747ModelParams& params) {
+  if (!(params.sample_time_s > 0) || !(params.turbulence_correlation_time_s > 0)) {
+    throw std::invalid_argument("B747ModelParams: sample time and correlation time must be > 0");
+  }
+  const aircraft::LinearModel lin = aircraft::linearize(model, data, trim.x, trim.u);
+  const ReducedModel r = reduce(model, lin, params);
+  const Eigen::Index n = r.A.rows(), na = n + kNumGust, m = r.B.cols(), p = r.C.rows();
+
+  // Turbulence as three first-order Gauss–Markov states (stationary σ, time constant τ) that
+  // act through the air-relative velocity on the dynamics and on V, α, β.
+  const double tau = params.turbulence_correlation_time_s;
+  Eigen::MatrixXd Ac = Eigen::MatrixXd::Zero(na, na), Bc = Eigen::MatrixXd::Zero(na, m);
+  Eigen::MatrixXd Cc(p, na), Qc = Eigen::MatrixXd::Zero(na, na);
+  Ac.topLeftCorner(n, n) = r.A;
+  Ac.topRightCorner(n, kNumGust) = r.G;
+  Ac.bottomRightCorner(kNumGust, kNumGust) = -Eigen::MatrixXd::Identity(kNumGust, kNumGust) / tau;
+  Bc.topRows(n) = r.B;
+  Cc << r.C, -r.C.middleCols(kLinU, kNumGust);
+  Qc.bottomRightCorner(kNumGust, kNumGust) =
+      Eigen::MatrixXd::Identity(kNumGust, kNumGust) * 2 * params.turbulence_std_mps *
+      params.turbulence_std_mps / tau;
+
+  NominalModel nominal;
+  const DiscreteSystem d = discretize_zoh(Ac, Bc, params.sample_time_s);
+  nominal.A = d.A;
+  nominal.B = d.B;
+  nominal.C = Cc;
+  nominal.Q = discretize_noise(Ac, Qc, params.sample_time_s);
+  nominal.R = Eigen::MatrixXd::Zero(p, p);
+  for (Eigen::Index i = 0; i < p; ++i) {
+    const double sensor = params.sensor_noise_scale * aircraft::kTable2NoiseSigma[static_cast<std::size_t>(i)];
+    const double model_error = params.output_model_error_std[static_cast<std::size_t>(i)];
+    nominal.R(i, i) = sensor * sensor + model_error * model_error;
+  }
+  nominal.u_op = Eigen::Map<const Eigen::VectorXd>(trim.u.values.data(), m);
+  const aircraft::Outputs y_trim = aircraft::true_outputs(aircraft::observe(model, data, trim.x.data()));
+  nominal.y_op = Eigen::Map<const Eigen::VectorXd>(y_trim.values.data(), p);
+  nominal.P0 = steady_state_covariance(nominal.A, nominal.C, nominal.Q, nominal.R);
+
+  ModelSet set = build_fault_model_set(nominal, b747_faults(), params.faults, params.sample_time_s);
+  set.wrapped_outputs = {static_cast<Eigen::Index>(aircraft::index(aircraft::Output::psi))};
+  set.validate();
+  return set;
+}
+
+}  // namespace b747::fdi
