@@ -36,6 +36,21 @@ plt.rcParams.update({
 })
 
 
+def keep_min_span(ax, min_span):
+    """A signal that barely moves (open loop, a locked surface) gets a y range of at least
+    min_span around its value, instead of an axis labelled in 1e-14 steps."""
+    ax.ticklabel_format(axis="y", useOffset=False, style="plain")
+    values = [np.asarray(line.get_ydata(), dtype=float) for line in ax.get_lines()
+              if line.get_transform() == ax.transData]  # not the event lines (axes coordinates)
+    values = np.concatenate([v[np.isfinite(v)] for v in values]) if values else np.array([])
+    if values.size == 0:
+        return
+    low, high = values.min(), values.max()
+    if high - low < min_span:
+        middle = 0.5 * (low + high)
+        ax.set_ylim(middle - 0.5 * min_span, middle + 0.5 * min_span)
+
+
 def axis_label(text, units):
     return text if units in ("", "1") else f"{text} [{units}]"
 
@@ -49,9 +64,9 @@ class Figures:
         self.written = []
 
     # -- shared pieces ---------------------------------------------------------------------
-    def title(self, fig, what):
+    def title(self, fig, what, with_baseline=False):
         text = f"{self.log.name}: {what}  (run {self.log.status}"
-        if self.baseline is not None:
+        if with_baseline and self.baseline is not None:
             text += f"; grey: {self.baseline.name}"
         fig.suptitle(text + ")", fontsize=12)
 
@@ -97,6 +112,7 @@ class Figures:
                 ax.plot(*r, **REFERENCE_STYLE, label="reference")
             self.mark_events(ax, legend=ax is axes.flat[0])
             ax.set_ylabel(axis_label(text, self.log.units(f"plant/{name}")))
+            keep_min_span(ax, 1.0)
         axes.flat[0].legend(loc="best")
         self.time_axes(axes.flat)
         self.title(fig, "attitude and airspeed")
@@ -117,11 +133,12 @@ class Figures:
                 ax.plot(*r, **REFERENCE_STYLE, label="reference")
             self.mark_events(ax, legend=ax is axes[0, 0])
             ax.set_ylabel(axis_label(text, self.log.units(f"plant/{name}")))
+            keep_min_span(ax, 1.0)
             ax.set_xlim(self.t[0], self.t[-1])
             ax.set_xlabel("time [s]")
         axes[0, 0].legend(loc="best")
         self.ground_track(axes[1, 1])
-        self.title(fig, "trajectory")
+        self.title(fig, "trajectory", with_baseline=True)
         self.save(fig, "trajectory")
 
     def ground_track(self, ax):
@@ -166,6 +183,7 @@ class Figures:
             engines = title == "engines"
             ax.set_ylabel("EPR" if engines else axis_label("deflection", units))
             ax.set_title("engine pressure ratio" if engines else title)
+            keep_min_span(ax, 0.05 if engines else 1.0)
             if len(members) > 1:
                 ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), ncol=2 if len(members) > 6 else 1,
                           columnspacing=0.8, handlelength=1.2, borderaxespad=0.3)

@@ -93,8 +93,9 @@ def write_synthetic_log(path, seconds=60.0):
         events.create_dataset("text", data=["elevator lock at 2.33 deg", "elevator_lock"], dtype=strings)
 
 
-def png_size_and_colours(path):
-    """(width, height, distinct colours in a sample of rows) read from the PNG itself."""
+def png_header_and_distinct_rows(path):
+    """(width, height, bit depth, distinct scanlines among 50 sampled) read from the PNG itself:
+    a blank figure has a handful of distinct rows, a drawn one dozens."""
     data = pathlib.Path(path).read_bytes()
     if data[:8] != b"\x89PNG\r\n\x1a\n":
         raise AssertionError(f"{path} is not a PNG")
@@ -108,11 +109,8 @@ def png_size_and_colours(path):
     raw = zlib.decompress(b"".join(chunks))
     channels = {2: 3, 6: 4}[colour_type]
     stride = 1 + width * channels
-    colours = set()
-    # filter bytes make scanlines differ from pixels; count distinct scanline contents instead
-    for row in range(0, height, max(1, height // 50)):
-        colours.add(raw[row * stride:(row + 1) * stride])
-    return width, height, depth, len(colours)
+    rows = {raw[row * stride:(row + 1) * stride] for row in range(0, height, max(1, height // 50))}
+    return width, height, depth, len(rows)
 
 
 class PlotRealFlight(unittest.TestCase):
@@ -136,7 +134,7 @@ class PlotRealFlight(unittest.TestCase):
         for name in names:
             path = self.dir / "figs" / name
             self.assertGreater(path.stat().st_size, 30_000, name)
-            width, height, depth, rows = png_size_and_colours(path)
+            width, height, depth, rows = png_header_and_distinct_rows(path)
             self.assertGreaterEqual(width, 1000, name)
             self.assertGreaterEqual(height, 700, name)
             self.assertGreater(rows, 10, f"{name} looks blank")
@@ -147,7 +145,7 @@ class PlotRealFlight(unittest.TestCase):
         self.assertEqual(out.returncode, 0, out.stderr)
         svg = (self.dir / "svg" / "attitude_speed.svg").read_text()
         self.assertIn("<svg", svg)
-        self.assertIn("time [s]", svg.replace("\n", " ") if "time [s]" in svg else "time [s]")
+        self.assertIn("<!-- time [s] -->", svg)  # matplotlib keeps each text as a comment
         out = plot(self.dir / "missing.h5", self.dir / "none")
         self.assertEqual(out.returncode, 2)
         self.assertIn("no such log", out.stderr)
@@ -164,7 +162,7 @@ class PlotSyntheticClosedLoop(unittest.TestCase):
             self.assertEqual(names, ["attitude_speed.png", "classifier.png", "controller.png",
                                      "controls.png", "trajectory.png"])
             for name in names:
-                _, _, _, rows = png_size_and_colours(pathlib.Path(tmp) / "figs" / name)
+                _, _, _, rows = png_header_and_distinct_rows(pathlib.Path(tmp) / "figs" / name)
                 self.assertGreater(rows, 10, f"{name} looks blank")
 
     def test_labels_and_references_reach_the_figures(self):
@@ -176,7 +174,6 @@ class PlotSyntheticClosedLoop(unittest.TestCase):
             classifier = (pathlib.Path(tmp) / "figs" / "classifier.svg").read_text()
             controller = (pathlib.Path(tmp) / "figs" / "controller.svg").read_text()
             attitude = (pathlib.Path(tmp) / "figs" / "attitude_speed.svg").read_text()
-            # svg keeps text as text (svg.fonttype none is not the default, so look at ids/titles)
             for label in MODELS + ["unanticipated"]:
                 self.assertIn(label, classifier)
             for label in ["solved", "max_iterations", "/control/qp/status", "/control/spc/cond_estimate_r11"]:

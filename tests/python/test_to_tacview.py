@@ -114,7 +114,7 @@ class TacviewFromAFlight(unittest.TestCase):
         self.assertLess(float(frames[-1]["objects"]["747"]["T"].split("|")[1]), -0.01)
 
     def test_origin_and_bad_arguments(self):
-        out = convert(self.log, "-o", str(self.dir / "x.acmi"), "--origin", "-33.9461,151.1772")
+        out = convert(self.log, "-o", str(self.dir / "x.acmi"), "--origin=-33.9461,151.1772")  # "=": the value starts with "-"
         self.assertEqual(out.returncode, 0, out.stderr)
         _, globals_, _ = parse_acmi((self.dir / "x.acmi").read_text())
         self.assertEqual(float(globals_["ReferenceLatitude"]), -33.9461)
