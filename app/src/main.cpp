@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/campaign.h"
 #include "app/config_reader.h"
 #include "app/config_writer.h"
 #include "app/interrupt.h"
@@ -79,6 +80,11 @@ int main(int argc, char** argv) {
   cli.add_option("-o,--output", fly_args.log_path, "HDF5 log to write (default: <scenario name>.h5)");
   CLI::App* check = cli.add_subcommand("check", "validate a scenario and everything it includes, fly nothing");
   add_scenario_options(*check, check_args);
+  // campaigns (app/campaign.h)
+  std::string campaign_path, manifest_path;
+  CLI::App* campaign = cli.add_subcommand("campaign", "expand a campaign into a run manifest, validating every run");
+  campaign->add_option("campaign", campaign_path, "campaign file (YAML)")->required();
+  campaign->add_option("-o,--output", manifest_path, "manifest to write (DIR/manifest.txt)")->required();
   // the positional of the fly command must not swallow a subcommand's name
   cli.get_option("scenario")->required(false);
 
@@ -91,6 +97,7 @@ int main(int argc, char** argv) {
 
   try {
     if (check->parsed()) return check_command(check_args);
+    if (campaign->parsed()) return campaign_command(campaign_path, manifest_path);
     if (fly_args.scenario_path.empty()) {
       std::cerr << "b747sim: no scenario given (see --help)\n";
       return to_int(ExitCode::usage);
