@@ -20,6 +20,8 @@ h5::File create_file(const std::string& path) {
   h5::check(H5Pset_attr_creation_order(create.get(),
                                        H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
             "attribute creation order", path);
+  // Without modification times, the same run writes the same bytes.
+  h5::check(H5Pset_obj_track_times(create.get(), 0), "disable time tracking", path);
   return h5::File(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, create.get(), H5P_DEFAULT),
                   "file create", path);
 }
