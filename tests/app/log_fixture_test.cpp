@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,9 +24,13 @@ double value_of(std::size_t sample, std::size_t channel) {
 }
 
 TEST(LogFixture, WritesPythonRoundTripFile) {
-  const std::filesystem::path dir = std::filesystem::path(B747SIM_BINARY_DIR) / "test-logs";
-  std::filesystem::create_directories(dir);
-  RunLog log(dir / "python_roundtrip.h5", LogOptions{.block_samples = kBlock, .deflate_level = 1});
+  // The Python test names its own file, so a parallel ctest run of this test cannot race it.
+  const char* requested = std::getenv("B747SIM_LOG_FIXTURE_PATH");
+  const std::filesystem::path path =
+      requested ? std::filesystem::path(requested)
+                : std::filesystem::path(B747SIM_BINARY_DIR) / "test-logs" / "python_roundtrip.h5";
+  std::filesystem::create_directories(path.parent_path());
+  RunLog log(path, LogOptions{.block_samples = kBlock, .deflate_level = 1});
   log.set_attribute("scenario", "name: python_roundtrip\nseed: 42\n");
   log.set_attribute("seed", 42);
 
@@ -76,7 +81,7 @@ TEST(LogFixture, WritesPythonRoundTripFile) {
   log.event(2.0, "fault_injected", "elevator jam at −3°");
   log.event(4.5, "mode_switch", "classified elevator_jam");
   log.close(RunStatus::completed, "fixture complete");
-  EXPECT_TRUE(std::filesystem::exists(dir / "python_roundtrip.h5"));
+  EXPECT_TRUE(std::filesystem::exists(path));
 }
 
 }  // namespace

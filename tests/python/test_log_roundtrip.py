@@ -6,6 +6,7 @@ test runs itself, so it depends only on a built app_tests.
 import os
 import pathlib
 import subprocess
+import tempfile
 import unittest
 
 import h5py
@@ -39,17 +40,19 @@ class LogRoundTrip(unittest.TestCase):
         tests = pathlib.Path(binary_dir) / "tests" / "app_tests"
         if not tests.exists():
             raise AssertionError(f"{tests} is missing: build the app_tests target first")
-        cls.path = pathlib.Path(binary_dir) / "test-logs" / "python_roundtrip.h5"
-        cls.path.unlink(missing_ok=True)
+        cls.scratch = tempfile.TemporaryDirectory(prefix="b747sim-log-")
+        cls.path = pathlib.Path(cls.scratch.name) / "python_roundtrip.h5"
         run = subprocess.run([str(tests), "--gtest_filter=LogFixture.WritesPythonRoundTripFile"],
+                             env={**os.environ, "B747SIM_LOG_FIXTURE_PATH": str(cls.path)},
                              capture_output=True, text=True, timeout=60)
-        if run.returncode != 0:
+        if run.returncode != 0 or "[  PASSED  ] 1 test" not in run.stdout:
             raise AssertionError(f"fixture failed:\n{run.stdout}\n{run.stderr}")
         cls.file = h5py.File(cls.path, "r")
 
     @classmethod
     def tearDownClass(cls):
         cls.file.close()
+        cls.scratch.cleanup()
 
     def test_root_attributes_are_str_and_status_is_last(self):
         attrs = self.file.attrs
