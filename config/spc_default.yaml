@@ -22,8 +22,12 @@ nominal:                   # Table 1: aileron, elevator, rudder, engine
     forgetting: 0.999
     prior_floor: 0.1
     growth_guard: true
-    output_weight: [1.0e4, 1.0e4, 0, 1.0, 0, 1.0e4, 0]   # phi, theta, psi, V, alpha, beta, h (1/unit^2)
+    output_weight: [1.0e4, 3.0e3, 0, 10.0, 0, 3.0e4, 0]  # phi, theta, psi, V, alpha, beta, h (1/unit^2)
     input_weight: [1.0, 1.0, 1.0, 1.0]                   # aileron, elevator, rudder (1/rad^2), engine (1/EPR^2)
     input_rate_weight: [1.0e3, 1.0e3, 1.0e3, 1.0e3]
   excitation_amplitude: [0.035, 0.017, 0.035, 0.03]     # 2 deg, 1 deg, 2 deg, 0.03 EPR
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
+  # soft bounds (exact penalty, paper eq. 26): keep the plan away from stall and extreme
+  # attitudes; without them 1 of 3 seeds pitched up into stall (docs/closed-loop.md)
+  output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]   # phi 35, theta -15, -, V, alpha -5, beta 15 deg, -
+  output_max: [0.61, 0.35, 1.0e9, 130, 0.21, 0.26, 1.0e9]        # theta 20, alpha 12 deg

@@ -35,4 +35,4 @@ faults:
   - t_s: 18
     kind: lock_in_place
     controls: [right_inner_elevator, left_inner_elevator, right_outer_elevator, left_outer_elevator]
-    position_deg: 2.33
+    position_deg: -2.33   # trailing edge up: the paper's pitch-up (its sign convention; docs/closed-loop.md)

@@ -24,6 +24,9 @@ struct Arguments {
   std::vector<std::string> overrides;
   long long seed = -1;
   bool quiet = false;
+  std::string fgfs;           // HOST:PORT
+  double fgfs_rate_hz = 50.0;
+  std::string realtime;       // "" = batch speed, else the factor ("1" for a bare --realtime)
 };
 
 std::string default_log_path(const Scenario& s) { return s.name + ".h5"; }
@@ -42,6 +45,9 @@ int fly_command(const Arguments& args) {
   options.seed = scenario.seed;
   options.show_progress = !args.quiet && stderr_is_terminal();
   options.stop = &install_interrupt_handlers();
+  options.live.fgfs = args.fgfs;
+  options.live.fgfs_rate_hz = args.fgfs_rate_hz;
+  options.live.realtime_factor = args.realtime.empty() ? 0.0 : std::stod(args.realtime);
   const RunSummary run = fly(scenario, options);
   if (!args.quiet) {
     std::printf("%s: %s, %.2f s simulated in %.3f s (%.0fx real time); log %s\n",
@@ -50,6 +56,10 @@ int fly_command(const Arguments& args) {
                 options.log_path.c_str());
     if (run.status != RunStatus::completed) std::printf("  %s\n", run.message.c_str());
   }
+  if (run.live_send_failures > 0)
+    std::fprintf(stderr, "b747sim: %llu of %llu FlightGear frames could not be sent\n",
+                 static_cast<unsigned long long>(run.live_send_failures),
+                 static_cast<unsigned long long>(run.live_send_failures + run.live_frames_sent));
   return to_int(run.exit_code);
 }
 
@@ -78,6 +88,13 @@ int main(int argc, char** argv) {
   Arguments fly_args, check_args;
   add_scenario_options(cli, fly_args);
   cli.add_option("-o,--output", fly_args.log_path, "HDF5 log to write (default: <scenario name>.h5)");
+  cli.add_option("--fgfs", fly_args.fgfs, "stream the aircraft to FlightGear at HOST:PORT (native-fdm v24, UDP)");
+  cli.add_option("--fgfs-rate", fly_args.fgfs_rate_hz, "FlightGear frames per simulated second (default 50)")
+      ->check(CLI::Range(1.0, 100.0));
+  // a string flag: CLI11 2.1 would cut a double flag's "=2.5" to 2
+  cli.add_flag("--realtime{1}", fly_args.realtime,
+               "hold the run to the wall clock; --realtime=FACTOR flies FACTOR times faster")
+      ->check(CLI::Range(0.01, 1000.0));
   CLI::App* check = cli.add_subcommand("check", "validate a scenario and everything it includes, fly nothing");
   add_scenario_options(*check, check_args);
   // campaigns (app/campaign.h)
@@ -108,6 +125,9 @@ int main(int argc, char** argv) {
     return to_int(ExitCode::usage);
   } catch (const b747::aircraft::TrimError& e) {
     std::cerr << "b747sim: cannot trim at the initial condition: " << e.what() << '\n';
+    return to_int(ExitCode::usage);
+  } catch (const b747::app::fgfs::EndpointError& e) {
+    std::cerr << "b747sim: " << e.what() << '\n';
     return to_int(ExitCode::usage);
   } catch (const LogError& e) {
     std::cerr << "b747sim: " << e.what() << '\n';

@@ -30,6 +30,8 @@ FlightSetup setup_of(const Scenario& s, const aircraft::Model& model, int seed) 
 RunSummary fly(const Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const aircraft::Model model = aircraft::build_model(*scenario.aircraft);
+  fgfs::LiveOutput live(options.live, model);  // a bad --fgfs throws here, before the log exists
+  const int live_every = live.every_n_ticks(kTick_s);
   const FlightSetup setup = setup_of(scenario, model, options.seed);
   Flight flight(setup);
 
@@ -43,7 +45,10 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
   if (scenario.controller.kind == ControllerKind::spc)
     controller = std::make_unique<SpcFlight>(**scenario.controller.spc, setup, flight.trim(), &log);
   flight.set_controller(controller.get());
-  flight.set_recorder([&](const TickRecord& r) { plant_log.record(r.tick.t_s, r.flight, r.commands); });
+  flight.set_recorder([&](const TickRecord& r) {
+    plant_log.record(r.tick.t_s, r.flight, r.commands);
+    if (live.enabled() && r.tick.k % live_every == 0) live.send(r.tick.t_s, r.flight, r.tick.x);
+  });
   flight.set_fault_listener([&](double t_s, const aircraft::FaultSpec& f) { log.event(t_s, "fault", to_yaml(f)); });
   Progress progress(scenario.duration_s, options.show_progress);
   flight.set_progress([&](double t_s) { progress.update(t_s); });
@@ -70,6 +75,8 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
   progress.finish();
   summary.end_time_s = flight.end_time_s();
   summary.integrator = flight.integrator_stats();
+  summary.live_frames_sent = live.frames_sent();
+  summary.live_send_failures = live.send_failures();
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   log.set_attribute("end_time_s", summary.end_time_s);
   log.set_attribute("integrator_steps", summary.integrator.steps);

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <string>
 
 #include "app/cvode_integrator.h"
 #include "app/exit_codes.h"
+#include "app/fgfs_live.h"
 #include "app/run_log.h"
 #include "app/scenario.h"
 
@@ -17,6 +19,7 @@ struct RunOptions {
   int seed = 0;                            // the scenario's, or the command line's
   bool show_progress = false;
   const std::atomic<bool>* stop = nullptr; // raised by SIGINT/SIGTERM
+  fgfs::LiveOptions live;                  // FlightGear stream and real-time pacing (off by default)
 };
 
 struct RunSummary {
@@ -25,12 +28,13 @@ struct RunSummary {
   double end_time_s = 0.0;   // simulated time reached
   double wall_time_s = 0.0;
   IntegratorStats integrator;
+  std::uint64_t live_frames_sent = 0, live_send_failures = 0;
   ExitCode exit_code = ExitCode::completed;
 };
 
 // Never throws for what happens during the flight: a divergence or an interruption is a
-// status. Throws ConfigError / aircraft::TrimError / LogError before the first tick when the
-// scenario cannot start (the caller maps them to exit codes 2 and 4).
+// status. Throws ConfigError / aircraft::TrimError / fgfs::EndpointError / LogError before the
+// first tick when the scenario cannot start (the caller maps them to exit codes 2 and 4).
 RunSummary fly(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace b747::app
