@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 #include "control/spc.h"
@@ -119,14 +120,16 @@ RunResult hold(const SpcParams& params, std::uint64_t seed) {
 std::string summary(const RunResult (&runs)[kSeeds]) {
   int exits = 0;
   double worst = 0.0;
-  std::string times;
+  std::ostringstream times;
   for (const auto& run : runs) {
     exits += run.left_envelope ? 1 : 0;
     worst = std::max(worst, run.max_markov_error);
-    if (run.left_envelope) times += " " + std::to_string(static_cast<int>(run.first_exit_s)) + " s";
+    if (run.left_envelope) times << ' ' << static_cast<int>(run.first_exit_s) << " s";
   }
-  return std::to_string(exits) + "/" + std::to_string(kSeeds) + " runs out of envelope (first exits:" + times +
-         "), worst weak-input Markov error " + std::to_string(worst);
+  std::ostringstream text;
+  text << exits << '/' << kSeeds << " runs out of envelope (first exits:" << times.str()
+       << "), worst weak-input Markov error " << worst;
+  return text.str();
 }
 
 TEST(SpcLongRun, RecommendedSettingsHoldTwentyMinutesOnEverySeed) {
