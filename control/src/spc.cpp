@@ -42,8 +42,10 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
       params_(params),
       predictor_(num_inputs, num_outputs, params),
       qp_(params.control_horizon * num_inputs + 1,
-          4 * params.control_horizon * num_inputs + 2 * params.prediction_horizon * num_outputs + 1,
-          qp_settings) {
+          4 * params.control_horizon * num_inputs + 1 + 2 * params.prediction_horizon * num_outputs,
+          qp_settings),
+      qp_inputs_only_(params.control_horizon * num_inputs + 1, 4 * params.control_horizon * num_inputs + 1,
+                      qp_settings) {
   require(nc_ >= 1 && nc_ <= np_, "Spc: need 1 <= control_horizon <= prediction_horizon");
   require(op.u0.size() == static_cast<size_t>(m_) && op.u_scale.size() == static_cast<size_t>(m_) &&
               op.y0.size() == static_cast<size_t>(l_) && op.y_scale.size() == static_cast<size_t>(l_),
@@ -73,7 +75,7 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
     if (q_w_(o) > 0.0) weighted_outputs_(k++) = o;
 
   const int nu = nc_ * m_, nx = nu + 1;
-  const int rows = 4 * nu + 2 * np_ * l_ + 1;
+  const int rows = 4 * nu + 1 + 2 * np_ * l_;
   u_min_ = Eigen::VectorXd::Constant(m_, -kInf);
   u_max_ = Eigen::VectorXd::Constant(m_, kInf);
   du_min_ = Eigen::VectorXd::Constant(m_, -kInf);
@@ -115,7 +117,8 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
   H_ = H_const_;
 
   // Rows (eqs. 27-28): u ≤ hi, −u ≤ −lo, S_Δū ≤ Δu_max + E u_prev, −S_Δū ≤ −Δu_min − E u_prev,
-  // [G −1] ≤ y_max − y_free, [−G −1] ≤ −y_min + y_free, −ε ≤ 0. Only the output rows change.
+  // −ε ≤ 0, then [G −1] ≤ y_max − y_free, [−G −1] ≤ −y_min + y_free. Only the output rows
+  // change; without output bounds the QP gets the first 4·N_c·m + 1 rows only.
   A_.setZero(rows, nx);
   A_.block(0, 0, nu, nu).setIdentity();
   A_.block(nu, 0, nu, nu) = -Eigen::MatrixXd::Identity(nu, nu);
@@ -127,9 +130,9 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
       A_(3 * nu + a, a - m_) = 1.0;
     }
   }
-  A_(rows - 1, nu) = -1.0;
+  A_(4 * nu, nu) = -1.0;
   b_.setConstant(kInf);
-  b_(rows - 1) = 0.0;
+  b_(4 * nu) = 0.0;
 
   health_.innovation.setZero(l_);
   health_.input_effect.setZero(m_);
@@ -156,6 +159,7 @@ void Spc::reset() {
   u_phys_ = u0_;
   real_samples_ = 0;
   qp_.clear_warm_start();
+  qp_inputs_only_.clear_warm_start();
 }
 
 void Spc::reset(const Eigen::Ref<const Eigen::MatrixXd>& u_past, const Eigen::Ref<const Eigen::MatrixXd>& y_past) {
@@ -194,14 +198,9 @@ void Spc::set_output_limits(const Eigen::Ref<const Eigen::VectorXd>& y_min,
   y_min_ = (y_min - y0_).cwiseQuotient(sy_);
   y_max_ = (y_max - y0_).cwiseQuotient(sy_);
   // Rows of unbounded outputs stay zero with b = +inf (inactive).
-  const int nu = nc_ * m_;
-  for (int r = 0; r < np_; ++r)
-    for (int o = 0; o < l_; ++o) {
-      A_.row(4 * nu + r * l_ + o).setZero();
-      A_.row(4 * nu + np_ * l_ + r * l_ + o).setZero();
-      b_(4 * nu + r * l_ + o) = kInf;
-      b_(4 * nu + np_ * l_ + r * l_ + o) = kInf;
-    }
+  A_.bottomRows(2 * np_ * l_).setZero();
+  b_.tail(2 * np_ * l_).setConstant(kInf);
+  output_bounds_ = (y_min_.array().isFinite() || y_max_.array().isFinite()).any();
 }
 
 void Spc::set_applied_input(const Eigen::Ref<const Eigen::VectorXd>& u_applied) {
@@ -302,7 +301,7 @@ void Spc::build_qp() {
 
   for (int r = 0; r < np_; ++r)
     for (int o = 0; o < l_; ++o) {
-      const int hi_row = 4 * nu + r * l_ + o, lo_row = hi_row + np_ * l_;
+      const int hi_row = 4 * nu + 1 + r * l_ + o, lo_row = hi_row + np_ * l_;
       const double y_free = y_free_(r * l_ + o);
       if (std::isfinite(y_max_(o))) {
         A_.row(hi_row).head(nu) = G_.row(r * l_ + o);
@@ -322,13 +321,15 @@ void Spc::plan() {
   window_.segment((p_ - 1) * q_ + m_, l_) = y_s_;
   predictor_.free_response(window_, y_free_);
   build_qp();
-  const QpStatus status = qp_.solve(H_, g_, A_, b_);
+  DenseQp& qp = output_bounds_ ? qp_ : qp_inputs_only_;
+  const int rows = qp.num_constraints();
+  const QpStatus status = qp.solve(H_, g_, A_.topRows(rows), b_.head(rows));
   report_.qp_status = status;
-  report_.qp_iterations = qp_.iterations();
+  report_.qp_iterations = qp.iterations();
   const int nu = nc_ * m_;
   if (status == QpStatus::solved) {
     report_.status = SpcStatus::solved;
-    const auto& x = qp_.solution();
+    const auto& x = qp.solution();
     u_s_ = x.head(m_);
     report_.slack = x(nu);
     y_plan_phys_ = y_free_;

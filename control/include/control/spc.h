@@ -111,7 +111,9 @@ class Spc {
   int m_, l_, p_, np_, nc_, q_;
   SpcParams params_;
   SpcPredictor predictor_;
-  DenseQp qp_;
+  DenseQp qp_;              // all rows, used while any output bound is set
+  DenseQp qp_inputs_only_;  // box, rate and slack rows only
+  bool output_bounds_ = false;
 
   // scaling
   Eigen::VectorXd u0_, su_, y0_, sy_;
