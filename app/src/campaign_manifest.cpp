@@ -59,7 +59,7 @@ class ManifestParser {
     if (line_number == 0) report(1, 1, "empty file: not a b747sim campaign manifest");
     if (runs_line_ == 0 && line_number > 0) {
       report(1, 1, "missing header line '# runs: N'");
-    } else if (runs_line_ > 0 && declared_runs_ != static_cast<long long>(manifest_.runs.size())) {
+    } else if (declared_runs_ >= 0 && declared_runs_ != static_cast<long long>(manifest_.runs.size())) {
       report(runs_line_, 1, "the header says " + std::to_string(declared_runs_) + " runs, found " +
                                 std::to_string(manifest_.runs.size()));
     }

@@ -201,6 +201,7 @@ class CampaignReader {
   }
 
   void read_sampled_axis(const std::string& key, const RawEntry& entry, const std::string& path) {
+    wants_samples_ = true;  // even when the distribution itself is wrong
     const std::size_t errors_before = ctx_.error_count();
     config_detail::MapReader reader(ctx_, entry.value, entry.value_at, path);
     std::optional<std::array<double, 2>> uniform;
@@ -254,7 +255,7 @@ class CampaignReader {
   void check_sampling(const YAML::Node& document, const Location& at) {
     const auto samples = find_entry(document, "samples", at);
     const auto seed = find_entry(document, "seed", at);
-    if (!out_.sampled.empty()) {
+    if (wants_samples_) {
       if (!samples) ctx_.report(at, "samples", "missing required key (a sampled axis needs a sample count)");
       if (!seed) ctx_.report(at, "seed", "missing required key (a sampled axis needs the sampler's seed)");
     } else if (samples && samples_ > 1) {
@@ -276,6 +277,7 @@ class CampaignReader {
   Campaign& out_;
   int samples_ = 1;
   int seed_ = 0;
+  bool wants_samples_ = false;
   std::vector<std::pair<std::string, Location>> keys_;
 };
 

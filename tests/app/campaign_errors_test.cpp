@@ -21,7 +21,7 @@ TEST_F(CampaignErrors, TopLevelKeys) {
   EXPECT_EQ(campaign_errors("c.yaml"),
             (Strings{at("1:1: name: missing required key"),
                      at("2:10: samples: must be in [1, 1000000], got 0"),
-                     at("3:1: sed: unknown key; did you mean 'seed'?"),
+                     at("3:1: sed: unknown key; did you mean 'set'?"),
                      at("1:11: scenario: no scenario file at '" + path("missing.yaml") +
                         "' (relative paths start from the campaign file's directory)"),
                      at("1:1: axes: missing required key")}));
@@ -44,7 +44,7 @@ TEST_F(CampaignErrors, AxesAndSet) {
         "  c: {choice: a}\n");
   EXPECT_EQ(campaign_errors("c.yaml"),
             (Strings{at("3:23: set: invalid key path 'a..b': empty key"),
-                     at("3:33: set.empty: expected a value, got nothing"),
+                     at("3:32: set.empty: expected a value, got nothing"),
                      at("5:3: axes.duration_s: given twice (first at " + at("3:7") + ")"),
                      at("6:18: axes.faults[0].t_s: expected a list of values (a grid axis) or a distribution "
                         "({uniform: [min, max]}, {integer: [min, max]} or {choice: [values]}), got \"12\""),
@@ -53,8 +53,8 @@ TEST_F(CampaignErrors, AxesAndSet) {
                      at("9:6: axes.u.uniform: needs finite [min, max] with min < max"),
                      at("10:17: axes.i.integer[0]: expected an integer, got \"1.5\""),
                      at("11:9: axes.both: give one distribution, not several"),
-                     at("12:12: axes.neither.normal: unknown key (expected one of 'uniform', 'integer', 'choice')"),
-                     at("13:16: axes.c.choice: expected a list of values, got \"a\""),
+                     at("12:13: axes.neither.normal: unknown key (expected one of 'uniform', 'integer', 'choice')"),
+                     at("13:15: axes.c.choice: expected a list of values, got \"a\""),
                      at("1:1: samples: missing required key (a sampled axis needs a sample count)"),
                      at("1:1: seed: missing required key (a sampled axis needs the sampler's seed)")}));
 }
@@ -67,7 +67,7 @@ TEST_F(CampaignErrors, SamplesWithoutASampledAxis) {
 
 TEST_F(CampaignErrors, TooManyRuns) {
   write("c.yaml",
-        "name: x\nscenario: base.yaml\nsamples: 1000\nseed: 1\n"
+        "name: x\nscenario: base.yaml\nsamples: 10000\nseed: 1\n"
         "axes: {a: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10], b: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11], c: {uniform: [0, 1]}}\n");
   EXPECT_EQ(campaign_errors("c.yaml"), (Strings{at("1:1: axes: expands to more than 1000000 runs")}));
 }

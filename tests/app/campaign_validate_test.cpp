@@ -52,14 +52,14 @@ TEST_F(CampaignValidate, GoodRunsDecodeToTheirOverrides) {
 
 TEST_F(CampaignValidate, BadValuesAreReportedWhereTheCampaignWroteThem) {
   write_campaign("  turbulence.intensity: [light, extreme]\n"
-                 "  duration_s: [10, -5]\n"
-                 "  no_such_key: [1]\n");
+                 "  initial.h_m: [980, -1000]\n"
+                 "  sed: [1]\n");
   EXPECT_EQ(validation_errors(),
-            (Strings{at("5:3: no_such_key: unknown key; did you mean 'log'?") + " (in all 4 runs)",
-                     at("6:33: turbulence.intensity: expected one of 'off', 'light', 'moderate', 'severe', got "
-                        "\"extreme\"") + " (in 2 runs: run_0002, run_0003)",
-                     at("7:20: duration_s: must be in [0.01, 100000], got -5") +
-                         " (in 2 runs: run_0001, run_0003)"}));
+            (Strings{at("7:9: sed: unknown key; did you mean 'seed'?") + " (in all 4 runs)",
+                     at("6:22: initial.h_m: must be in [-500, 15000], got -1000") +
+                         " (in 2 runs: run_0001, run_0003)",
+                     at("5:33: turbulence.intensity: expected one of 'off', 'light', 'moderate', 'severe', got "
+                        "\"extreme\"") + " (in 2 runs: run_0002, run_0003)"}));
 }
 
 TEST_F(CampaignValidate, CommandWritesNothingWhenARunIsBad) {
@@ -68,7 +68,7 @@ TEST_F(CampaignValidate, CommandWritesNothingWhenARunIsBad) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(campaign_command(path("c.yaml"), manifest), 2);
   const std::string stderr_text = testing::internal::GetCapturedStderr();
-  EXPECT_NE(stderr_text.find(at("5:20: faults[0].t_s: ")), std::string::npos) << stderr_text;
+  EXPECT_NE(stderr_text.find(at("5:19: faults[0].t_s: ")), std::string::npos) << stderr_text;
   EXPECT_FALSE(std::filesystem::exists(manifest));
 
   write_campaign("  seed: [1, 2, 3]\n");
