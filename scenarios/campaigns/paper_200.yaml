@@ -1,15 +1,12 @@
-# The throughput campaign: 200 runs of the 300 s paper flight (Sec. V), rudder runaway and
-# elevator lock-in-place with sampled onset, magnitude and run seed (docs/campaigns.md).
+# The throughput campaign (docs/campaigns.md, "Throughput"): 200 runs of the 300 s paper
+# flight (Sec. V.A: heading change at 100 s, descent at 200 s), two turbulence intensities,
+# 100 sampled run seeds each. Open loop for now, so fault runs would leave the envelope long
+# before 300 s; fault_sweep.yaml flies the faults.
 name: paper_200
-description: 2 fault kinds x 100 samples of the 300 s paper flight
-scenario: ../rudder_runaway.yaml
-set:
-  log.deflate_level: 0        # a campaign writes 200 logs: trade disk for CPU (docs/log-format.md)
+description: 2 turbulence intensities x 100 seeds of the 300 s paper flight
+scenario: ../nominal.yaml
 samples: 100
 seed: 2008
 axes:
-  faults[0]:
-    - {t_s: 18, kind: runaway, controls: [upper_rudder, lower_rudder], target_deg: -25, rate_deg_s: 50}
-    - {t_s: 18, kind: lock_in_place, controls: [right_inner_elevator, left_inner_elevator, right_outer_elevator, left_outer_elevator], position_deg: 2.33}
-  faults[0].t_s: {uniform: [10, 60]}
+  turbulence.intensity: [light, moderate]
   seed: {integer: [1, 1000000]}
