@@ -212,7 +212,7 @@ def run_metrics(log_path, record):
         if record is None:
             row.update(outcome="not_run", message="never ran to its end (no log, no exit record)")
         else:
-            row.update(outcome="failed", message=f"exit {record['exit_code']}, no readable log")
+            row.update(outcome="failed", message="no readable log")
         return row
     with f:
         status = str(f.attrs.get("status", ""))

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Summarise a campaign directory: one row per manifest run into DIR/summary.csv and
-DIR/summary.h5, the runs that failed into DIR/failures.txt.
+DIR/summary.h5, the runs that failed into DIR/failures.txt, the report into DIR/report.md.
 
-    campaign_summary.py DIR                    # write the summary
-    campaign_summary.py --report-failures DIR  # print outcomes and failures; exit 1 if any
+    campaign_summary.py DIR                    # write all that, print outcomes and failures
+    campaign_summary.py --report-failures DIR  # only print outcomes and failures
+
+Both exit 1 when a run failed, 0 otherwise.
 
 Failures are runs whose b747sim exit code was not 0 (2 usage, 3 diverged, 4 I/O,
 130 interrupted, anything else a crash) and runs that never ended. See docs/campaigns.md.
@@ -21,6 +23,7 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import campaign_metrics  # noqa: E402
+import campaign_report  # noqa: E402
 
 MAGIC = "# b747sim campaign manifest, format 1"
 LEADING = ["run_id", "outcome", "exit_code", "message"]
@@ -74,7 +77,7 @@ def one_row(args):
         what = f"exit {code}" + (f" (signal {code - 128})" if code > 128 else "")
         out = logs / f"{run_id}.out"
         lines = out.read_text(errors="replace").strip().splitlines() if out.exists() else []
-        row["message"] = f"{what}: {lines[-1]}" if lines else f"{what}, no readable log"
+        row["message"] = ": ".join([what] + lines[-1:] + [row["message"]])
     return {"run_id": run_id, **row}
 
 
@@ -175,12 +178,12 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("directory")
     parser.add_argument("--report-failures", action="store_true",
-                        help="print outcomes and failures from DIR/summary.csv; exit 1 if any run failed")
+                        help="only print outcomes and failures from DIR/summary.csv")
     args = parser.parse_args()
-    if args.report_failures:
-        return report_failures(args.directory)
-    summarize(args.directory)
-    return 0
+    if not args.report_failures:
+        summarize(args.directory)
+        campaign_report.write_report(args.directory)
+    return report_failures(args.directory)
 
 
 if __name__ == "__main__":

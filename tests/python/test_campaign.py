@@ -138,10 +138,13 @@ class LocalCampaign(unittest.TestCase):
         self.assertEqual(process.returncode, 130, stdout + stderr)
         self.assertIn("run the same command again to resume", stderr)
 
-        done = sorted(p.stem for p in (out / "logs").glob("*.run"))
-        self.assertGreaterEqual(len(done), 2)
-        self.assertLess(len(done), 6, "the campaign finished before the interruption: nothing was tested")
-        self.assertEqual(sorted(joblog_ids(out / "joblog.tsv")), done)
+        # the joblog holds the finished runs; a run that ended as parallel was stopped may
+        # have its record without a joblog line, and is then flown again (harmless)
+        ended = sorted(p.stem for p in (out / "logs").glob("*.run"))
+        done = sorted(joblog_ids(out / "joblog.tsv"))
+        self.assertGreaterEqual(len(done), 1)
+        self.assertLess(len(ended), 6, "the campaign finished before the interruption: nothing was tested")
+        self.assertTrue(set(done) <= set(ended), (done, ended))
         stamps = {run_id: (out / "logs" / f"{run_id}.h5").stat().st_mtime_ns for run_id in done}
 
         resumed = campaign(path, "-o", out, "--jobs", "2", env=env)
@@ -183,6 +186,25 @@ class LocalCampaign(unittest.TestCase):
         self.assertEqual((out / "logs" / "run_0002.h5").stat().st_mtime_ns, stamp)
         self.assertEqual(campaign(path, "-o", out, "--retry-failed").returncode, 1)
         self.assertNotEqual((out / "logs" / "run_0002.h5").stat().st_mtime_ns, stamp)
+
+    def test_a_crashed_run_is_recorded_with_its_log(self):
+        # the run is killed (SIGKILL) in mid-flight, as a crash would end it
+        crashing = self.dir / "crashing_b747sim"
+        crashing.write_text("#!/bin/bash\n"
+                            f"case \"$*\" in *seed=2*) '{b747sim()}' \"$@\" & pid=$!\n"
+                            "  while [ ! -s \"$3\" ]; do sleep 0.01; done\n"  # $3: the log, once created
+                            "  sleep 0.1; kill -KILL $pid; wait $pid; exit $? ;;\nesac\n"
+                            f"exec '{b747sim()}' \"$@\"\n")
+        crashing.chmod(0o755)
+        path = self.write_campaign("crash", "set: {duration_s: 300}\naxes: {seed: [2]}\n")
+        out = self.dir / "crash"
+        run = campaign(path, "-o", out, env=dict(os.environ, B747SIM=str(crashing)))
+        self.assertEqual(run.returncode, 1, run.stdout + run.stderr)
+        rows = {r["run_id"]: r for r in summary_rows(out)}
+        self.assertEqual((rows["run_0000"]["outcome"], rows["run_0000"]["exit_code"]), ("failed", "137"))
+        self.assertTrue(rows["run_0000"]["message"].startswith("exit 137 (signal 9)"), rows["run_0000"]["message"])
+        self.assertTrue((out / "logs" / "run_0000.h5").exists())  # kept, for a look
+        self.assertIn("run_0000\texit 137\tfailed", (out / "failures.txt").read_text())
 
     def test_a_bad_campaign_flies_nothing(self):
         path = self.write_campaign("bad", "set: {duration_s: 3, references: []}\n"

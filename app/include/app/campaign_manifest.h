@@ -9,7 +9,8 @@
 namespace b747::app {
 
 /// One `--set` assignment of a run and where it was written (`file:line:column`), so that a
-/// bad value is reported there. The origin is not stored in the manifest file.
+/// bad value is reported there. The origin is not stored in the manifest file, so equality
+/// compares the assignment only (a manifest read back equals the one written).
 struct Override {
   std::string assignment;  // key.path=value
   std::string origin;
