@@ -23,7 +23,6 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import campaign_metrics  # noqa: E402
-import campaign_report  # noqa: E402
 
 MAGIC = "# b747sim campaign manifest, format 1"
 LEADING = ["run_id", "outcome", "exit_code", "message"]
@@ -182,6 +181,7 @@ def main():
     args = parser.parse_args()
     if not args.report_failures:
         summarize(args.directory)
+        import campaign_report  # matplotlib is slow to import: only when a report is written
         campaign_report.write_report(args.directory)
     return report_failures(args.directory)
 
