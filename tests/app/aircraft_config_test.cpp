@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "aircraft/aerodynamics.h"
@@ -488,6 +489,150 @@ TEST(AircraftConfig, RightEnginesSeparate) {
               0.5 * (t2.u[Control::left_inner_aileron] - t2.u[Control::right_inner_aileron]) / kDeg,
               t2.u[Control::upper_rudder] / kDeg, t2.beta_rad / kDeg);
   EXPECT_GT(t2.epr, t.epr);
+}
+
+TEST(AircraftConfig, DerivativesReportBadInputsInsteadOfThrowing) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  State xdot{};
+  State x = t.x;
+  x[kQ] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(derivatives(model(), d, 0.0, x.data(), t.u, Gust{}, xdot.data()), Status::non_finite_input);
+  for (double v : xdot) EXPECT_EQ(v, 0.0);
+  Commands u = t.u;
+  u[Control::engine_2] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(derivatives(model(), d, 0.0, t.x.data(), u, Gust{}, xdot.data()), Status::non_finite_input);
+  x = t.x;
+  x[kW] = x[kU];  // alpha 45 deg
+  EXPECT_EQ(derivatives(model(), d, 0.0, x.data(), t.u, Gust{}, xdot.data()), Status::out_of_envelope);
+  for (double v : xdot) EXPECT_TRUE(std::isfinite(v));
+  x = t.x;
+  for (std::size_t i = kQuatW; i <= kQuatZ; ++i) x[i] = 0.0;
+  EXPECT_EQ(derivatives(model(), d, 0.0, x.data(), t.u, Gust{}, xdot.data()), Status::non_finite_input);
+  x = t.x;
+  x[kU] = x[kW] = 0.0;
+  x[kV] = 90.0;  // air straight from abeam: alpha-rate undefined, still finite derivatives
+  EXPECT_EQ(derivatives(model(), d, 0.0, x.data(), t.u, Gust{}, xdot.data()), Status::out_of_envelope);
+  for (double v : xdot) EXPECT_TRUE(std::isfinite(v));
+  Gust g;
+  g.velocity_b_mps = Eigen::Vector3d(0, 0, -60);  // a 60 m/s updraft (z down): alpha 36 deg
+  EXPECT_EQ(derivatives(model(), d, 0.0, t.x.data(), t.u, g, xdot.data()), Status::out_of_envelope);
+}
+
+// A head-on gust of the same speed as a body velocity change gives the same aerodynamics: the
+// plant sees only the air-relative velocity.
+TEST(AircraftConfig, GustActsThroughTheAirRelativeVelocity) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  Gust g;
+  g.velocity_b_mps = Eigen::Vector3d(-3.0, 1.0, -2.0);
+  State x = t.x;
+  x[kU] -= g.velocity_b_mps.x();
+  x[kV] -= g.velocity_b_mps.y();
+  x[kW] -= g.velocity_b_mps.z();
+  const FlightState a = observe(model(), d, t.x.data(), g), b = observe(model(), d, x.data());
+  EXPECT_NEAR(a.alpha_rad, b.alpha_rad, 1e-15);
+  EXPECT_NEAR(a.beta_rad, b.beta_rad, 1e-15);
+  EXPECT_NEAR(a.V_tas_mps, b.V_tas_mps, 1e-12);
+  EXPECT_GT(a.alpha_rad, t.alpha_rad);  // air moving up (negative z) raises alpha
+}
+
+TEST(AircraftConfig, PaperConditionModesAreNamedAndStable) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, paper_condition());
+  const LinearModel lin = linearize(model(), d, t.x, t.u);
+  EXPECT_EQ(lin.A.rows(), static_cast<Eigen::Index>(kNumLinearStates));
+  EXPECT_EQ(lin.B.cols(), static_cast<Eigen::Index>(kNumControls));
+  EXPECT_EQ(lin.C.rows(), static_cast<Eigen::Index>(kNumOutputs));
+  EXPECT_LT(lin.max_step_disagreement, 1e-4);
+  // C picks the Table 2 outputs: theta from theta, h from h, psi from psi despite 180 deg.
+  EXPECT_NEAR(lin.C(1, 7), 1.0, 1e-6);
+  EXPECT_NEAR(lin.C(2, 8), 1.0, 1e-6);
+  EXPECT_NEAR(lin.C(6, 11), 1.0, 1e-6);
+  for (const Mode& m : rigid_body_modes(lin)) {
+    std::printf("paper condition %-12s lambda %9.5f %+9.5fi  wn %.4f  zeta %.4f  tau %.2f s\n", mode_name(m.kind),
+                m.eigenvalue.real(), m.eigenvalue.imag(), m.wn_radps, m.zeta, m.time_constant_s);
+    EXPECT_NE(m.kind, ModeKind::other);
+    if (m.kind != ModeKind::spiral) {
+      EXPECT_LT(m.eigenvalue.real(), 0.0) << mode_name(m.kind);
+    }
+  }
+}
+
+// Scenario files describe faults and trims through the same reader.
+TEST(AircraftConfig, FaultAndTrimSpecsReadFromYaml) {
+  const FaultSpec f = app::decode<FaultSpec>(
+      app::parse_document("kind: runaway\ncontrols: [upper_rudder, lower_rudder]\ntarget_deg: -25\nrate_deg_s: 50\n",
+                          "fault.yaml"),
+      "fault.yaml");
+  EXPECT_EQ(f.kind, FaultKind::runaway);
+  EXPECT_EQ(f.controls, (std::vector<std::string>{"upper_rudder", "lower_rudder"}));
+  EXPECT_EQ(f.target_deg, -25.0);
+  EXPECT_EQ(f.rate_deg_s, 50.0);
+  const FaultSpec lock = app::decode<FaultSpec>(
+      app::parse_document("kind: lock_in_place\ncontrols: [right_inner_elevator]\nposition_deg: 2.33\n", "lock.yaml"),
+      "lock.yaml");
+  EXPECT_EQ(lock.position_deg, 2.33);
+  EXPECT_TRUE(std::isnan(app::decode<FaultSpec>(app::parse_document("kind: float\ncontrols: [stabilizer]\n", "f.yaml"),
+                                                "f.yaml")
+                             .position_deg));
+  EXPECT_THROW(app::decode<FaultSpec>(app::parse_document("kind: runaway\ncontrols: [upper_rudder]\n", "bad.yaml"),
+                                      "bad.yaml"),
+               app::ConfigError);  // a runaway needs its rate
+  const TrimSpec t = app::decode<TrimSpec>(
+      app::parse_document("h_m: 980\nV_tas_mps: 92.6\nheading_deg: 180\nflap_deg: 20\ngear_down: false\n"
+                          "turn_rate_deg_s: 1.5\nlateral: wings_level\n",
+                          "trim.yaml"),
+      "trim.yaml");
+  EXPECT_EQ(t.turn_rate_deg_s, 1.5);
+  EXPECT_EQ(t.lateral, LateralTrim::wings_level);
+  EXPECT_EQ(t.pitch_surface, PitchTrimSurface::stabilizer);
+}
+
+// The linearised nonlinear model against CR-2144's dimensional derivatives at FC2, body axes
+// (Table IX-4 and the primed Table IX-8, b747-data.md §4 [S]), in the state-space form with the
+// w-dot terms moved to the left: dw'/dw = Z_w / (1 - Z_wdot) etc.
+TEST(AircraftConfig, Fc2LinearisationReproducesTableIX4AndIX8) {
+  const Data d = make_data(model());
+  const TrimResult t = trim(model(), d, level(0.0, 278.0 * kFt, 20.0, false));
+  const LinearModel lin = linearize(model(), d, t.x, t.u);
+  const auto A = [&](Eigen::Index row, Control c) { return lin.A(row, static_cast<Eigen::Index>(kNumRigidStates + index(c))); };
+  const Eigen::Index v = 1, w = 2, p = 3, q = 4, r = 5;
+  const double V = 278.0 * kFt, U0 = 278.0 * std::cos(5.7 * kDeg);  // ft/s for the table side
+  const double Zwd = 0.0338, Mwd = -0.000240, Zw = -0.613, Mw = -0.00193, Mq = -0.437, Zq = -7.58;
+  const double Zde = -9.73, Mde = -0.574;
+  const double elevator_w = A(w, Control::right_inner_elevator) + A(w, Control::left_inner_elevator) +
+                            A(w, Control::right_outer_elevator) + A(w, Control::left_outer_elevator);
+  const double elevator_q = A(q, Control::right_inner_elevator) + A(q, Control::left_inner_elevator) +
+                            A(q, Control::right_outer_elevator) + A(q, Control::left_outer_elevator);
+  const auto aileron = [&](Eigen::Index row) {  // per rad of delta_a = left - right
+    return 0.5 * (A(row, Control::left_inner_aileron) + A(row, Control::left_outer_aileron) -
+                  A(row, Control::right_inner_aileron) - A(row, Control::right_outer_aileron));
+  };
+  struct Row { const char* what; double model, table; };
+  const Row rows[] = {
+      {"Z_w/(1-Z_wd)", lin.A(w, w), Zw / (1 - Zwd)},
+      {"M_w + M_wd Z_w'", lin.A(q, w) * kFt, Mw + Mwd * Zw / (1 - Zwd)},
+      {"M_q + M_wd (Z_q+U0)'", lin.A(q, q), Mq + Mwd * (Zq + U0) / (1 - Zwd)},
+      {"Z_de'", elevator_w / kFt, Zde / (1 - Zwd)},
+      {"M_de'", elevator_q, Mde + Mwd * Zde / (1 - Zwd)},
+      {"L'_beta", lin.A(p, v) * V, -1.63},
+      {"N'_beta", lin.A(r, v) * V, 0.247},
+      {"L'_p", lin.A(p, p), -1.10},
+      {"N'_p", lin.A(r, p), -0.125},
+      {"L'_r", lin.A(p, r), 0.198},
+      {"N'_r", lin.A(r, r), -0.229},
+      {"L'_da", aileron(p), 0.318},
+      {"N'_da", aileron(r), 0.0300},
+      {"L'_dr", A(p, Control::upper_rudder) + A(p, Control::lower_rudder), 0.110},
+      {"N'_dr", A(r, Control::upper_rudder) + A(r, Control::lower_rudder), -0.233},
+      {"Y_v", lin.A(v, v), -0.0997},
+  };
+  for (const Row& row : rows) {
+    std::printf("%-22s model %10.5f  CR-2144 %10.5f  (%+.1f %%)\n", row.what, row.model, row.table,
+                100 * (row.model / row.table - 1));
+    EXPECT_NEAR(row.model, row.table, 0.02 * std::fabs(row.table)) << row.what;
+  }
 }
 
 }  // namespace
