@@ -45,6 +45,7 @@ BaselineAutopilot::BaselineAutopilot(const BaselineParams& params, const Baselin
       theta_min_rad_(params.pitch.theta_min_deg * kDeg),
       theta_max_rad_(params.pitch.theta_max_deg * kDeg),
       bank_max_rad_(params.roll.bank_max_deg * kDeg),
+      bank_rate_max_radps_(params.roll.bank_rate_max_deg_s * kDeg),
       rudder_min_(-params.yaw.rudder_max_deg * kDeg - trim.rudder_rad),
       rudder_max_(params.yaw.rudder_max_deg * kDeg - trim.rudder_rad),
       phi_rate_(params.rates.attitude_tau_s),
@@ -72,6 +73,8 @@ void BaselineAutopilot::engage(const BaselineInputs& in) {
   pitch_.reset();
   bank_.reset();
   speed_.reset();
+  phi_cmd_rad_ = std::clamp(in.phi_rad, -bank_max_rad_, bank_max_rad_);
+  h_dot_cmd_mps_ = 0.0;  // engaged in level flight or not, the command starts from holding
   engaged_ = true;
 }
 
@@ -88,17 +91,23 @@ double BaselineAutopilot::pitch_command(const BaselineInputs& in, double h_dot_m
   if (in.vertical_mode == BaselineVerticalMode::pitch) {
     const double theta_cmd = std::clamp(in.theta_ref_rad, theta_min_rad_, theta_max_rad_);
     vertical_speed_.reset(theta_cmd / params_.pitch.vertical_speed_ki_rad_per_m);
-    status_.vertical_speed_cmd_mps = h_dot_mps;
+    h_dot_cmd_mps_ = status_.vertical_speed_cmd_mps = h_dot_mps;
     return theta_cmd;
   }
-  const double h_dot_cmd = std::clamp(params_.pitch.altitude_gain_per_s * (in.h_ref_m - in.h_m),
-                                      -params_.pitch.descent_rate_max_mps,
-                                      params_.pitch.climb_rate_max_mps);
-  // a banked aircraft needs more lift: pitch up by k (1/cos phi - 1), phi capped well short of 90
+  const double wanted = std::clamp(params_.pitch.altitude_gain_per_s * (in.h_ref_m - in.h_m),
+                                   -params_.pitch.descent_rate_max_mps,
+                                   params_.pitch.climb_rate_max_mps);
+  const double max_change = params_.pitch.vertical_accel_max_mps2 * dt_s;
+  h_dot_cmd_mps_ += std::clamp(wanted - h_dot_cmd_mps_, -max_change, max_change);
+  const double h_dot_cmd = h_dot_cmd_mps_;
+  // the pitch a new flight path needs is fed forward (gamma = h_dot / V), so the integrator only
+  // trims what is left; and a banked aircraft needs more lift: pitch up by k (1/cos phi - 1),
+  // phi capped well short of 90 deg
+  const double path_pitch = params_.pitch.flight_path_feedforward * h_dot_cmd / std::max(in.V_tas_mps, 1.0);
   const double bank_for_lift = std::min(std::abs(in.phi_rad), 60.0 * kDeg);
   const double turn_pitch = params_.pitch.turn_pitch_gain * (1.0 / std::cos(bank_for_lift) - 1.0);
   status_.vertical_speed_cmd_mps = h_dot_cmd;
-  return vertical_speed_.step(h_dot_cmd - h_dot_mps, dt_s, turn_pitch);
+  return vertical_speed_.step(h_dot_cmd - h_dot_mps, dt_s, path_pitch + turn_pitch);
 }
 
 BaselineCommands BaselineAutopilot::step(const BaselineInputs& in, double dt_s) {
@@ -118,18 +127,26 @@ BaselineCommands BaselineAutopilot::step(const BaselineInputs& in, double dt_s) 
 
   BaselineCommands u;
 
+  // Speed: common EPR on the airspeed error.
+  u.epr = speed_.step(in.V_ref_mps - in.V_tas_mps, dt_s);
+
   // Pitch: the elevator's trailing edge down pitches the nose down, so a pitch above its command
-  // and a nose-up rate both call for positive elevator.
+  // and a nose-up rate both call for positive elevator; so does more thrust, whose line passes
+  // below the centre of gravity.
   const double theta_cmd = pitch_command(in, h_dot, dt_s);
-  u.elevator_rad =
-      pitch_.step(in.theta_rad - theta_cmd, dt_s, params_.pitch.pitch_rate_gain_s * q);
+  u.elevator_rad = pitch_.step(in.theta_rad - theta_cmd, dt_s,
+                               params_.pitch.pitch_rate_gain_s * q +
+                                   params_.pitch.thrust_pitch_compensation_rad * u.epr);
 
   // Roll: heading -> bank -> ailerons. The heading error is taken the short way round.
   const double heading_error = std::remainder(in.psi_ref_rad - in.psi_rad, 2.0 * std::numbers::pi);
   const double phi_wanted = in.lateral_mode == BaselineLateralMode::bank
                                 ? in.phi_ref_rad
                                 : params_.roll.heading_kp * heading_error;
-  const double phi_cmd = std::clamp(phi_wanted, -bank_max_rad_, bank_max_rad_);
+  const double max_change = bank_rate_max_radps_ * dt_s;
+  phi_cmd_rad_ += std::clamp(std::clamp(phi_wanted, -bank_max_rad_, bank_max_rad_) - phi_cmd_rad_,
+                             -max_change, max_change);
+  const double phi_cmd = phi_cmd_rad_;
   u.aileron_rad = bank_.step(phi_cmd - in.phi_rad, dt_s, -params_.roll.roll_rate_gain_s * p);
   u.roll_spoiler_rad = roll_spoiler(trim_.aileron_rad + u.aileron_rad);
 
@@ -138,9 +155,6 @@ BaselineCommands BaselineAutopilot::step(const BaselineInputs& in, double dt_s) 
   u.rudder_rad = std::clamp(params_.yaw.yaw_rate_gain_s * r_washed_out -
                                 params_.yaw.sideslip_gain * in.beta_rad,
                             rudder_min_, rudder_max_);
-
-  // Speed: common EPR on the airspeed error.
-  u.epr = speed_.step(in.V_ref_mps - in.V_tas_mps, dt_s);
 
   status_.vertical_speed_mps = h_dot;
   status_.theta_cmd_rad = theta_cmd;

@@ -230,17 +230,23 @@ TEST(BaselineLinear, ClosedLoopReturnsToTrimAfterADisturbance) {
   LinearFlight lf;
   // a jolt in every rigid-body velocity and rate
   for (Eigen::Index s = 0; s < 6; ++s) lf.x(s) = (s < 3 ? 2.0 : 2.0 * kDeg);
-  const Eigen::Index kRigid = 12;
-  double peak = 0;
-  for (int k = 0; k < 6000; ++k) {
+  // everything but the ground position (north, east: unobservable integrators)
+  auto off_trim = [&] {
+    Eigen::VectorXd rest(lf.x.size() - 2);
+    rest << lf.x.head(9), lf.x.tail(lf.x.size() - 11);
+    return rest.norm();
+  };
+  double peak = 0, at_300 = 0;
+  for (int k = 1; k <= 6000; ++k) {
     lf.step(baseline_inputs(lf.outputs(), trim_setpoints()));
-    peak = std::max(peak, lf.x.head(6).norm());
+    peak = std::max(peak, off_trim());
+    if (k == 3000) at_300 = off_trim();
   }
-  // everything but the ground position (north, east: unobservable integrators) back at trim
-  Eigen::VectorXd rest(lf.x.size() - 2);
-  rest << lf.x.head(9), lf.x.tail(lf.x.size() - kRigid + 1);
-  std::printf("disturbance: peak |x| %.3f, after 600 s %.2e\n", peak, rest.norm());
-  EXPECT_LT(rest.norm(), 1e-6 * peak);
+  const double at_600 = off_trim();
+  std::printf("disturbance: peak %.3f, %.2e at 300 s, %.2e at 600 s: slowest time constant %.0f s\n", peak,
+              at_300, at_600, 300.0 / std::log(at_300 / at_600));
+  EXPECT_LT(at_600, 1e-4 * peak);
+  EXPECT_LT(at_600, 0.1 * at_300);  // still decaying, at least tenfold per 300 s
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -17,11 +18,13 @@ constexpr double kDt = 0.1;
 BaselineParams test_params() {
   BaselineParams p;
   p.pitch = {.altitude_gain_per_s = 0.1, .climb_rate_max_mps = 8, .descent_rate_max_mps = 9,
+             .vertical_accel_max_mps2 = 10,
              .vertical_speed_kp_rad_per_mps = 0.006, .vertical_speed_ki_rad_per_m = 0.001,
-             .turn_pitch_gain = 0.2, .theta_min_deg = -10, .theta_max_deg = 15, .theta_kp = 1.5,
-             .theta_ki_per_s = 0.3, .pitch_rate_gain_s = 1.0, .elevator_min_deg = -20,
+             .flight_path_feedforward = 1.0, .turn_pitch_gain = 0.2, .theta_min_deg = -10, .theta_max_deg = 15, .theta_kp = 1.5,
+             .theta_ki_per_s = 0.3, .pitch_rate_gain_s = 1.0,
+             .thrust_pitch_compensation_rad = 0.16, .elevator_min_deg = -20,
              .elevator_max_deg = 20};
-  p.roll = {.heading_kp = 1.0, .bank_max_deg = 25, .phi_kp = 2.0, .phi_ki_per_s = 0.1,
+  p.roll = {.heading_kp = 1.0, .bank_max_deg = 25, .bank_rate_max_deg_s = 30, .phi_kp = 2.0, .phi_ki_per_s = 0.1,
             .roll_rate_gain_s = 0.8, .aileron_max_deg = 20, .spoiler_deadband_deg = 5,
             .spoiler_gearing = 3, .spoiler_max_deg = 45};
   p.yaw = {.yaw_rate_gain_s = 1.5, .washout_tau_s = 3, .sideslip_gain = 0.5, .rudder_max_deg = 25};
@@ -57,11 +60,41 @@ TEST(BaselineAutopilot, BelowTheAltitudeItPitchesUpWithTrailingEdgeUpElevator) {
   BaselineAutopilot ap(test_params(), kTrim);
   ap.step(level(), kDt);
   BaselineInputs in = level();
-  in.h_ref_m = 1000;  // 20 m above: climb at 0.1/s x 20 m = 2 m/s
+  in.h_ref_m = 1000;  // 20 m above: climb at 0.1/s x 20 m = 2 m/s, reached after 2 steps at 10 m/s^2
+  EXPECT_DOUBLE_EQ((ap.step(in, kDt), ap.status().vertical_speed_cmd_mps), 1.0);
   const BaselineCommands u = ap.step(in, kDt);
   EXPECT_DOUBLE_EQ(ap.status().vertical_speed_cmd_mps, 2.0);
   EXPECT_GT(ap.status().theta_cmd_rad, 5 * kDeg);
   EXPECT_LT(u.elevator_rad, 0.0);
+}
+
+TEST(BaselineAutopilot, DescentPitchIsTheFlightPathFedForward) {
+  BaselineParams p = test_params();
+  p.pitch.vertical_speed_ki_rad_per_m = 1e-9;  // integrator out of the way
+  BaselineAutopilot ap(p, kTrim);
+  BaselineInputs in = level();
+  ap.step(in, kDt);
+  in.h_ref_m = 100;
+  for (int k = 1; k <= 200; ++k) {  // descending at the 9 m/s the autopilot asks for
+    in.h_m = 980 - 9.0 * k * kDt;
+    ap.step(in, kDt);
+  }
+  EXPECT_DOUBLE_EQ(ap.status().vertical_speed_cmd_mps, -9.0);
+  EXPECT_NEAR(ap.status().vertical_speed_mps, -9.0, 1e-6);  // the filter start-up: 0.905^200 x 9
+  EXPECT_NEAR(ap.status().theta_cmd_rad, 5 * kDeg - 9.0 / 92.6, 1e-6);
+}
+
+TEST(BaselineAutopilot, VerticalSpeedCommandSlewsAtTheAccelerationLimit) {
+  BaselineParams p = test_params();
+  p.pitch.vertical_accel_max_mps2 = 0.5;
+  BaselineAutopilot ap(p, kTrim);
+  BaselineInputs in = level();
+  ap.step(in, kDt);
+  in.h_ref_m = 100;
+  for (int k = 1; k <= 200; ++k) {
+    ap.step(in, kDt);
+    EXPECT_NEAR(ap.status().vertical_speed_cmd_mps, -std::min(9.0, 0.05 * k), 1e-12);
+  }
 }
 
 TEST(BaselineAutopilot, VerticalSpeedAndPitchCommandsStayWithinTheirLimits) {
@@ -114,11 +147,11 @@ TEST(BaselineAutopilot, HeadingToTheRightBanksRightWithinTheBankLimit) {
   ap.step(level(), kDt);
   BaselineInputs in = level();
   in.psi_ref_rad = std::numbers::pi + 10 * kDeg;
-  BaselineCommands u = ap.step(in, kDt);
+  EXPECT_GT(ap.step(in, kDt).aileron_rad, 0.0);
+  for (int k = 0; k < 4; ++k) ap.step(in, kDt);  // past the bank rate limit (3 deg per step)
   EXPECT_NEAR(ap.status().phi_cmd_rad, 10 * kDeg, 1e-12);  // 1 deg bank per deg
-  EXPECT_GT(u.aileron_rad, 0.0);
   in.psi_ref_rad = std::numbers::pi + 120 * kDeg;  // the paper's 180 -> 300 deg turn
-  ap.step(in, kDt);
+  for (int k = 0; k < 10; ++k) ap.step(in, kDt);
   EXPECT_DOUBLE_EQ(ap.status().phi_cmd_rad, 25 * kDeg);
 }
 
@@ -127,7 +160,7 @@ TEST(BaselineAutopilot, HeadingErrorIsTakenTheShortWayRound) {
   BaselineInputs in = level();
   in.psi_rad = 170 * kDeg;
   in.psi_ref_rad = -170 * kDeg;  // 20 deg to the right, across the wrap
-  ap.step(in, kDt);
+  for (int k = 0; k < 10; ++k) ap.step(in, kDt);
   EXPECT_NEAR(ap.status().phi_cmd_rad, 20 * kDeg, 1e-12);
   in.psi_rad = 350 * kDeg;  // unwrapped heading, reference 10 deg
   in.psi_ref_rad = 10 * kDeg;
@@ -140,12 +173,26 @@ TEST(BaselineAutopilot, BankModeFliesTheBankReferenceClamped) {
   BaselineInputs in = level();
   in.lateral_mode = BaselineLateralMode::bank;
   in.phi_ref_rad = -15 * kDeg;
-  const BaselineCommands u = ap.step(in, kDt);
-  EXPECT_DOUBLE_EQ(ap.status().phi_cmd_rad, -15 * kDeg);
-  EXPECT_LT(u.aileron_rad, 0.0);
+  EXPECT_LT(ap.step(in, kDt).aileron_rad, 0.0);
+  for (int k = 0; k < 5; ++k) ap.step(in, kDt);
+  EXPECT_NEAR(ap.status().phi_cmd_rad, -15 * kDeg, 1e-12);
   in.phi_ref_rad = 40 * kDeg;
-  ap.step(in, kDt);
+  for (int k = 0; k < 15; ++k) ap.step(in, kDt);
   EXPECT_DOUBLE_EQ(ap.status().phi_cmd_rad, 25 * kDeg);
+}
+
+TEST(BaselineAutopilot, BankCommandSlewsAtTheBankRateLimit) {
+  BaselineAutopilot ap(test_params(), kTrim);
+  BaselineInputs in = level();
+  in.lateral_mode = BaselineLateralMode::bank;
+  in.phi_ref_rad = 20 * kDeg;
+  for (int k = 1; k <= 8; ++k) {
+    ap.step(in, kDt);
+    EXPECT_NEAR(ap.status().phi_cmd_rad, std::min(20.0, 3.0 * k) * kDeg, 1e-12);
+  }
+  in.phi_ref_rad = -20 * kDeg;  // and back, at the same rate
+  ap.step(in, kDt);
+  EXPECT_NEAR(ap.status().phi_cmd_rad, 17 * kDeg, 1e-12);
 }
 
 TEST(BaselineAutopilot, SpoilersJoinTheAileronsBeyondTheDeadband) {
@@ -163,7 +210,7 @@ TEST(BaselineAutopilot, SpoilersJoinTheAileronsBeyondTheDeadband) {
   EXPECT_NEAR(u.roll_spoiler_rad, -3.0 * 15 * kDeg, 1e-12);  // gearing 3 beyond 5 deg: 45 deg
   // in between, proportional
   BaselineAutopilot ap2(test_params(), kTrim);
-  in.phi_ref_rad = 4 * kDeg;  // aileron 8 deg + 0.1 * 0.1 * 4 deg of integral
+  in.phi_ref_rad = 4 * kDeg;  // bank command 3 deg (rate limit): aileron 6 deg + integral
   u = ap2.step(in, kDt);
   EXPECT_NEAR(u.roll_spoiler_rad, 3.0 * (u.aileron_rad - 5 * kDeg), 1e-12);
 }
@@ -235,6 +282,16 @@ TEST(BaselineAutopilot, AutothrottleAddsThrustWhenSlow) {
   BaselineInputs in = level();
   in.V_ref_mps = 95.6;  // 3 m/s slow
   EXPECT_NEAR(ap.step(in, kDt).epr, 0.03 * 3 + 0.003 * 3 * kDt, 1e-12);
+}
+
+TEST(BaselineAutopilot, MoreThrustComesWithTrailingEdgeDownElevator) {
+  BaselineAutopilot ap(test_params(), kTrim);
+  ap.step(level(), kDt);
+  BaselineInputs in = level();
+  in.V_ref_mps = 95.6;
+  const BaselineCommands u = ap.step(in, kDt);
+  EXPECT_GT(u.epr, 0.0);
+  EXPECT_NEAR(u.elevator_rad, 0.16 * u.epr, 1e-15);  // pitch and altitude on their references
 }
 
 TEST(BaselineAutopilot, AutothrottleSaturatesWithoutWindup) {

@@ -61,7 +61,8 @@ class BaselineAutopilot {
   // One 10 Hz step: the increments from trim to command for the next dt_s. The first step after
   // construction or reset() engages: the rate filters start at rest on the inputs and the pitch
   // command starts at the measured pitch, so engaging in trim does not move the surfaces.
-  // Attitude references beyond the bank and pitch limits are clamped to them.
+  // Attitude references beyond the bank and pitch limits are clamped to them; the bank and the
+  // vertical speed commands move at most at their rate limits.
   BaselineCommands step(const BaselineInputs& in, double dt_s);
 
   const BaselineStatus& status() const { return status_; }
@@ -79,11 +80,13 @@ class BaselineAutopilot {
   Pid pitch_;           // pitch error -> elevator increment
   Pid bank_;            // bank error -> aileron increment
   Pid speed_;           // airspeed error -> EPR increment
-  double theta_min_rad_, theta_max_rad_, bank_max_rad_;
+  double theta_min_rad_, theta_max_rad_, bank_max_rad_, bank_rate_max_radps_;
   double rudder_min_, rudder_max_;  // increment limits
   RateFilter phi_rate_, theta_rate_, psi_rate_, h_rate_;
   Washout yaw_rate_washout_;
 
+  double h_dot_cmd_mps_ = 0.0;  // the rate-limited vertical speed command of the last step
+  double phi_cmd_rad_ = 0.0;    // the rate-limited bank command of the last step
   bool engaged_ = false;
   BaselineStatus status_;
 };

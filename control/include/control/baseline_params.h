@@ -12,27 +12,33 @@ struct BaselinePitchParams {
   double altitude_gain_per_s = 0;          // climb rate command per metre of altitude error
   double climb_rate_max_mps = 0;           // vertical speed command limits
   double descent_rate_max_mps = 0;
+  double vertical_accel_max_mps2 = 0;      // how fast the vertical speed command may move
   double vertical_speed_kp_rad_per_mps = 0;  // pitch command per m/s of vertical speed error
   double vertical_speed_ki_rad_per_m = 0;
+  double flight_path_feedforward = 0;      // pitch command += k * h_dot_cmd / V (the path angle)
   double turn_pitch_gain = 0;              // extra pitch command theta_c += k (1/cos phi - 1)
   double theta_min_deg = 0, theta_max_deg = 0;
   double theta_kp = 0;                     // elevator per pitch error, rad/rad
   double theta_ki_per_s = 0;
   double pitch_rate_gain_s = 0;            // elevator per rad/s of estimated pitch rate q
+  double thrust_pitch_compensation_rad = 0;  // elevator per EPR of autothrottle command
   double elevator_min_deg = 0, elevator_max_deg = 0;  // absolute surface command limits
 
   template <class V> void visit(V& v) {
     v.field("altitude_gain_per_s", altitude_gain_per_s, 0.0, 2.0);
     v.field("climb_rate_max_mps", climb_rate_max_mps, 0.1, 30.0);
     v.field("descent_rate_max_mps", descent_rate_max_mps, 0.1, 30.0);
+    v.field("vertical_accel_max_mps2", vertical_accel_max_mps2, 0.01, 10.0);
     v.field("vertical_speed_kp_rad_per_mps", vertical_speed_kp_rad_per_mps, 0.0, 1.0);
-    v.field("vertical_speed_ki_rad_per_m", vertical_speed_ki_rad_per_m, 0.0, 1.0);
+    v.field("vertical_speed_ki_rad_per_m", vertical_speed_ki_rad_per_m, 1e-6, 1.0);  // > 0: engagement
+    v.field("flight_path_feedforward", flight_path_feedforward, 0.0, 2.0);
     v.field("turn_pitch_gain", turn_pitch_gain, 0.0, 2.0);
     v.field("theta_min_deg", theta_min_deg, -30.0, 0.0);
     v.field("theta_max_deg", theta_max_deg, 0.0, 30.0);
     v.field("theta_kp", theta_kp, 0.0, 50.0);
     v.field("theta_ki_per_s", theta_ki_per_s, 0.0, 50.0);
     v.field("pitch_rate_gain_s", pitch_rate_gain_s, 0.0, 50.0);
+    v.field("thrust_pitch_compensation_rad", thrust_pitch_compensation_rad, -2.0, 2.0);
     v.field("elevator_min_deg", elevator_min_deg, -30.0, 0.0);
     v.field("elevator_max_deg", elevator_max_deg, 0.0, 30.0);
   }
@@ -42,6 +48,7 @@ struct BaselinePitchParams {
 struct BaselineRollParams {
   double heading_kp = 0;                   // bank command per heading error, rad/rad
   double bank_max_deg = 0;                 // bank command limit, both ways
+  double bank_rate_max_deg_s = 0;          // how fast the bank command may move
   double phi_kp = 0;                       // aileron per bank error, rad/rad
   double phi_ki_per_s = 0;
   double roll_rate_gain_s = 0;             // aileron per rad/s of estimated roll rate p
@@ -53,6 +60,7 @@ struct BaselineRollParams {
   template <class V> void visit(V& v) {
     v.field("heading_kp", heading_kp, 0.0, 10.0);
     v.field("bank_max_deg", bank_max_deg, 1.0, 45.0);
+    v.field("bank_rate_max_deg_s", bank_rate_max_deg_s, 0.1, 30.0);
     v.field("phi_kp", phi_kp, 0.0, 50.0);
     v.field("phi_ki_per_s", phi_ki_per_s, 0.0, 50.0);
     v.field("roll_rate_gain_s", roll_rate_gain_s, 0.0, 50.0);
