@@ -150,6 +150,66 @@ StepMetrics step_metrics(const FlightRecord& r, double t0, double from, double t
   return m;
 }
 
+// The grouping against the plant itself: each grouped increment moves the aircraft the way the
+// autopilot's signs assume (elevator +: nose down; aileron +: right roll; spoiler +: right wing's
+// panels, right roll; rudder +: nose left; EPR +: faster).
+TEST(BaselineFlight, GroupedCommandsActOnThePlantWithTheAutopilotsSigns) {
+  aircraft::Data data = aircraft::make_data(model());
+  const aircraft::TrimResult trim = paper_trim(data);
+  // servos at the commanded positions, so the surface effect shows in the accelerations at once
+  auto accelerations = [&](const control::BaselineCommands& inc) {
+    const aircraft::Commands u = spread_commands(trim.u, inc);
+    aircraft::State x = trim.x;
+    for (Control c : aircraft::all_controls()) x[aircraft::kFirstServo + aircraft::index(c)] = u[c];
+    std::array<double, aircraft::kNumStates> xdot{};
+    aircraft::derivatives(model(), data, 0.0, x.data(), u, {}, xdot.data());
+    return xdot;
+  };
+  const auto base = accelerations({});
+  auto change = [&](const control::BaselineCommands& inc, std::size_t state) {
+    return accelerations(inc)[state] - base[state];
+  };
+  EXPECT_LT(change({.elevator_rad = 1 * kDeg}, aircraft::kQ), 0.0);
+  EXPECT_GT(change({.aileron_rad = 1 * kDeg}, aircraft::kP), 0.0);
+  EXPECT_GT(change({.roll_spoiler_rad = 10 * kDeg}, aircraft::kP), 0.0);
+  EXPECT_LT(change({.roll_spoiler_rad = -10 * kDeg}, aircraft::kP), 0.0);
+  EXPECT_LT(change({.rudder_rad = 1 * kDeg}, aircraft::kR), 0.0);
+  EXPECT_GT(change({.epr = 0.05}, aircraft::kU), 0.0);
+}
+
+TEST(BaselineFlight, GroupingIsTheInverseOfTheSpreadAndTouchesNothingElse) {
+  aircraft::Data data = aircraft::make_data(model());
+  const aircraft::TrimResult trim = paper_trim(data);
+  const control::BaselineCommands inc{.elevator_rad = 0.01, .aileron_rad = 0.02,
+                                      .roll_spoiler_rad = -0.3, .rudder_rad = 0.03, .epr = 0.04};
+  const aircraft::Commands u = spread_commands(trim.u, inc);
+  const control::BaselineCommands g = group_commands(u), g0 = group_commands(trim.u);
+  EXPECT_NEAR(g.elevator_rad - g0.elevator_rad, inc.elevator_rad, 1e-15);
+  EXPECT_NEAR(g.aileron_rad - g0.aileron_rad, inc.aileron_rad, 1e-15);
+  EXPECT_NEAR(g.roll_spoiler_rad - g0.roll_spoiler_rad, inc.roll_spoiler_rad, 1e-15);
+  EXPECT_NEAR(g.rudder_rad - g0.rudder_rad, inc.rudder_rad, 1e-15);
+  EXPECT_NEAR(g.epr - g0.epr, inc.epr, 1e-15);
+  EXPECT_DOUBLE_EQ(u[Control::right_outer_aileron] - trim.u[Control::right_outer_aileron], -0.02);
+  EXPECT_DOUBLE_EQ(u[Control::spoiler_03], 0.3);  // left wing panel #3 up for a left roll
+  EXPECT_DOUBLE_EQ(u[Control::spoiler_10], trim.u[Control::spoiler_10]);
+  for (Control c : {Control::stabilizer, Control::inner_flaps, Control::outer_flaps, Control::landing_gear,
+                    Control::spoiler_05, Control::spoiler_06, Control::spoiler_07, Control::spoiler_08})
+    EXPECT_EQ(u[c], trim.u[c]) << aircraft::name(c);
+}
+
+TEST(BaselineFlight, EngagedInTrimItCommandsTheTrim) {
+  aircraft::Data data = aircraft::make_data(model());
+  const aircraft::TrimResult trim = paper_trim(data);
+  BaselineFlight flight(gains(), trim.u);
+  const aircraft::Outputs y = aircraft::true_outputs(aircraft::observe(model(), data, trim.x.data()));
+  const Setpoints refs{.h_m = y[Output::h], .psi_rad = y[Output::psi], .V_tas_mps = y[Output::V_tas]};
+  for (int k = 0; k < 10; ++k) {
+    const aircraft::Commands& u = flight.step(y, refs, 0.1);
+    // to rounding: the trim's bank and sideslip are zero to ~1e-16
+    for (Control c : aircraft::all_controls()) EXPECT_NEAR(u[c], trim.u[c], 1e-12) << aircraft::name(c);
+  }
+}
+
 TEST(BaselineFlight, BankStepOf20DegSettlesWithoutOvershoot) {
   FlightSetup setup;
   setup.duration_s = 60;
