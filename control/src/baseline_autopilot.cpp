@@ -150,8 +150,8 @@ BaselineCommands BaselineAutopilot::step(const BaselineInputs& in, double dt_s) 
   u.aileron_rad = bank_.step(phi_cmd - in.phi_rad, dt_s, -params_.roll.roll_rate_gain_s * p);
   u.roll_spoiler_rad = roll_spoiler(trim_.aileron_rad + u.aileron_rad);
 
-  // Yaw: rudder trailing edge left yaws the nose left, so it opposes a nose-right rate and
-  // turns the nose into a positive (wind from the right) sideslip with the opposite sign.
+  // Yaw: rudder trailing edge left yaws the nose left, so positive rudder opposes a nose-right
+  // rate; a positive sideslip (wind from the right) wants the nose right: negative rudder.
   u.rudder_rad = std::clamp(params_.yaw.yaw_rate_gain_s * r_washed_out -
                                 params_.yaw.sideslip_gain * in.beta_rad,
                             rudder_min_, rudder_max_);

@@ -22,7 +22,8 @@ enum class BaselineVerticalMode { altitude, pitch };
 enum class BaselineLateralMode { heading, bank };
 
 struct BaselineInputs {
-  // measured (psi continuous through ±180 deg)
+  // measured: the Table 2 outputs (psi continuous through ±180 deg; alpha is carried for
+  // completeness, no loop of this autopilot uses it)
   double phi_rad = 0, theta_rad = 0, psi_rad = 0, V_tas_mps = 0, alpha_rad = 0, beta_rad = 0,
          h_m = 0;
   // references; the heading error is taken the short way round, so psi_ref may be wrapped or not
