@@ -6,19 +6,17 @@
 
 namespace b747::fdi {
 
-Eigen::MatrixXd steady_state_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
-                                        const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
+Eigen::MatrixXd filtered_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
+                                    const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, int steps) {
   const LinearModel model{"", A, Eigen::MatrixXd::Zero(A.rows(), 1), C, Q, {}};
   KalmanFilter filter(A.rows(), C.rows());
-  filter.set(Eigen::VectorXd::Zero(A.rows()), Q + Eigen::MatrixXd::Identity(A.rows(), A.rows()) * 1e-12);
+  filter.set(Eigen::VectorXd::Zero(A.rows()), Q);
   const Eigen::VectorXd u = Eigen::VectorXd::Zero(1), y = Eigen::VectorXd::Zero(C.rows());
-  for (int k = 0; k < 10000; ++k) {
-    const Eigen::MatrixXd previous = filter.P();
+  for (int k = 0; k < steps; ++k) {
     filter.predict(model, u);
     filter.update(C, R, y);
-    if ((filter.P() - previous).norm() <= 1e-12 * filter.P().norm()) return filter.P();
   }
-  throw std::runtime_error("steady_state_covariance: the Riccati recursion did not converge");
+  return filter.P();
 }
 
 KalmanFilter::KalmanFilter(Eigen::Index num_states, Eigen::Index num_outputs)

@@ -1,6 +1,7 @@
-// Cost of one 10 Hz classifier step for the whole bank at the 747's sizes: a 12-state
-// longitudinal+lateral model, 7 outputs, nominal + elevator lock + stabilizer runaway + aileron
-// lock (16 states with the augmented stuck positions and the runaway rate).
+// Cost of one 10 Hz classifier step for the whole bank at the 747's sizes: 7 outputs, nominal +
+// elevator lock + stabilizer runaway + aileron lock (4 more states: the stuck positions and the
+// runaway rate) on a base model of 12 states (longitudinal + lateral) or 17 (the size of the
+// 747 binding: 10 rigid, 4 engines, 3 gust states), with 4, 8 or all 30 inputs.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -27,8 +28,9 @@ ClassifierParams bench_params() {
 
 // Inputs 0..2 stand for the elevator, stabilizer and aileron groups; the others are healthy.
 void ClassifierStep(benchmark::State& state) {
-  const auto num_inputs = static_cast<Eigen::Index>(state.range(0));
-  const NominalModel plant = testing::random_plant(12, num_inputs, 7, 3);
+  const auto base_states = static_cast<Eigen::Index>(state.range(0));
+  const auto num_inputs = static_cast<Eigen::Index>(state.range(1));
+  const NominalModel plant = testing::random_plant(base_states, num_inputs, 7, 3);
   auto unit = [&](Eigen::Index i) {
     Eigen::VectorXd d = Eigen::VectorXd::Zero(num_inputs);
     d[i] = 1;
@@ -63,7 +65,12 @@ void ClassifierStep(benchmark::State& state) {
   state.counters["states"] = static_cast<double>(classifier.imm().models().num_states());
   state.counters["models"] = static_cast<double>(classifier.imm().num_models());
 }
-BENCHMARK(ClassifierStep)->Arg(4)->Arg(8)->Arg(30)->Unit(benchmark::kMicrosecond);
+BENCHMARK(ClassifierStep)
+    ->Args({12, 4})
+    ->Args({12, 8})
+    ->Args({12, 30})
+    ->Args({17, 30})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace b747::fdi

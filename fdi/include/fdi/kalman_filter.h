@@ -8,12 +8,12 @@
 
 namespace b747::fdi {
 
-// The filtered covariance P of the stationary filter for x⁺ = A x + w, y = C x + v, by iterating
-// the Riccati recursion from Q to convergence (relative 1e-12, at most 10 000 steps): a
-// starting covariance that is already consistent with the noise. Throws std::runtime_error if it
-// does not converge (an undetectable unstable mode).
-Eigen::MatrixXd steady_state_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
-                                        const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
+// The filtered covariance P after `steps` samples of the Riccati recursion for x⁺ = A x + w,
+// y = C x + v, started from Q: a starting covariance consistent with the noise. (On the 747
+// model the recursion does not settle to 1e-10 even after 10 000 steps: the relative change
+// stays ~1e-7 per step, a weakly observable direction, so a fixed horizon is used.)
+Eigen::MatrixXd filtered_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
+                                    const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, int steps);
 
 class KalmanFilter {
  public:
