@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <system_error>
 
@@ -226,12 +227,30 @@ void Context::report(const Location& at, std::string_view path, std::string_view
     message += path.empty() ? std::string(": ") : ' ' + std::string(path) + ": ";
   }
   message += what;
-  errors_.push_back(std::move(message));
+  // One message per line, whatever bytes the keys and values contain.
+  std::string printable;
+  for (const char c : message) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
+      constexpr char kHex[] = "0123456789abcdef";
+      printable += "\\x";
+      printable += kHex[byte >> 4];
+      printable += kHex[byte & 0xf];
+    } else {
+      printable += c;
+    }
+  }
+  errors_.push_back(std::move(printable));
 }
 
-bool Context::enter_file(const std::string& file) {
-  if (std::find(open_files_.begin(), open_files_.end(), file) != open_files_.end()) return false;
-  open_files_.push_back(file);
+bool Context::enter_file(std::string_view file) {
+  std::error_code ec;
+  std::string identity = std::filesystem::weakly_canonical(std::filesystem::path(file), ec).string();
+  if (ec) identity = std::string(file);
+  if (std::find(open_files_.begin(), open_files_.end(), identity) != open_files_.end()) {
+    return false;
+  }
+  open_files_.push_back(std::move(identity));
   return true;
 }
 
