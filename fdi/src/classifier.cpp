@@ -15,7 +15,8 @@ const ClassifierParams& checked(const ClassifierParams& p) {
   if (!(p.sample_time_s > 0) || p.nis_window_s < p.sample_time_s ||
       !(p.nis_false_alarm_probability > 0 && p.nis_false_alarm_probability < 1) ||
       !(p.weight_threshold > p.weight_floor && p.weight_threshold <= 1) ||
-      p.anticipated_dwell_s < 0 || p.unanticipated_dwell_s < 0) {
+      p.anticipated_dwell_s < 0 || p.unanticipated_dwell_s < 0 ||
+      !(p.evidence_log_likelihood_ratio >= 0)) {
     throw std::invalid_argument("ClassifierParams out of range");
   }
   return p;
@@ -52,6 +53,8 @@ Classifier::Classifier(ModelSet set, const ClassifierParams& params)
                                        static_cast<double>(window_ * models.num_outputs()));
   nis_history_ = Eigen::MatrixXd::Zero(window_, imm_.num_models());
   nis_window_ = Eigen::VectorXd::Zero(imm_.num_models());
+  llr_history_ = nis_history_;
+  llr_window_ = nis_window_;
   parameters_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(parameter_labels_.size()));
   du_.resize(models.num_inputs());
   dy_.resize(models.num_outputs());
@@ -61,6 +64,8 @@ void Classifier::reset() {
   imm_.reset();
   nis_history_.setZero();
   nis_window_.setZero();
+  llr_history_.setZero();
+  llr_window_.setZero();
   parameters_.setZero();
   samples_ = 0;
   candidate_ = 0;
@@ -84,8 +89,11 @@ void Classifier::step(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y_mea
   imm_.step(du_, dy_);
 
   nis_history_.row(samples_ % window_) = imm_.nis().transpose();
+  llr_history_.row(samples_ % window_) =
+      (imm_.log_likelihoods().array() - imm_.log_likelihoods()[0]).transpose();
   ++samples_;
   nis_window_ = nis_history_.colwise().sum().transpose();
+  llr_window_ = llr_history_.colwise().sum().transpose();
 
   Eigen::Index p = 0;
   for (std::size_t j = 0; j < models.models.size(); ++j) {
@@ -115,7 +123,8 @@ void Classifier::decide() {
     if (weights()[j] > weights()[best]) best = j;
   }
   const bool dominates = N > 1 && weights()[best] >= params_.weight_threshold &&
-                         nis_window_[best] <= nis_threshold_;
+                         nis_window_[best] <= nis_threshold_ &&
+                         llr_window_[best] >= params_.evidence_log_likelihood_ratio;
   if (!dominates) {
     candidate_steps_ = 0;
     return;

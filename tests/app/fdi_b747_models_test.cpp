@@ -7,7 +7,9 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <algorithm>
 #include <functional>
+#include <memory>
 #include <numbers>
 #include <random>
 
@@ -19,6 +21,7 @@
 #include "fdi/b747_models.h"
 #include "fdi/classifier.h"
 #include "fdi/discretize.h"
+#include "fdi/fdi_config.h"
 
 namespace b747::fdi {
 namespace {
@@ -46,36 +49,13 @@ const aircraft::TrimResult& paper_trim() {
   return t;
 }
 
-B747ModelParams model_params() {
-  B747ModelParams p;
-  p.sample_time_s = kDt;
-  p.static_servo_time_constant_s = 0.3;
-  p.held_controls = {"outer_flaps", "inner_flaps", "landing_gear"};
-  p.turbulence_std_mps = 0.5;
-  p.turbulence_correlation_time_s = 2.0;
-  p.sensor_noise_scale = 1.0;
-  // The residualised 0.05 s servo lag, seen through the tiny Table 2 angle noise.
-  p.output_model_error_std = {2e-4, 2e-4, 2e-4, 5e-2, 2e-4, 2e-4, 5e-2};
-  p.faults.surface_tracking_std = 0.2 * kDeg;
-  p.faults.lock_walk_std_per_sqrt_s = 1e-3 * kDeg;
-  p.faults.runaway_rate_std_per_s = 0.5 * kDeg;
-  p.faults.runaway_rate_walk_std_per_s_sqrt_s = 0.05 * kDeg;
-  return p;
+const FdiConfig& fdi_config() {
+  static const FdiConfig c =
+      app::load_config<FdiConfig>(std::string(B747SIM_SOURCE_DIR) + "/config/fdi.yaml");
+  return c;
 }
-
-ClassifierParams classifier_params() {
-  ClassifierParams p;
-  p.sample_time_s = kDt;
-  p.weight_floor = 1e-4;
-  p.onset_probability = 1e-4;
-  p.recovery_probability = 1e-4;
-  p.weight_threshold = 0.9;
-  p.anticipated_dwell_s = 1.0;
-  p.nis_window_s = 2.0;
-  p.nis_false_alarm_probability = 1e-4;
-  p.unanticipated_dwell_s = 3.0;
-  return p;
-}
+const B747ModelParams& model_params() { return fdi_config().models; }
+const ClassifierParams& classifier_params() { return fdi_config().classifier; }
 
 // Truth: the full linearisation (rigid + 30 servos) with three Gauss–Markov gust states, exact
 // ZOH at 10 Hz; servo states of faulted surfaces are overwritten after each step.
@@ -145,40 +125,59 @@ class Linear747 {
   double gust_decay_ = 0, gust_drive_ = 0;
 };
 
-// Step-wise commands on the controller's groups (Table 1): elevators together, ailerons
-// antisymmetric, rudders together, engines together; each group holds a random level 1..3 s.
-class GroupExcitation {
+// A closed loop like the app's, on the measured outputs only (the classifier must work on
+// commands that answer turbulence and references, not on a designed excitation): the paper's
+// trajectory (heading 180 → 300 deg at 100 s, descent 980 → 100 m at 200 s) by pitch and bank
+// attitude holds on the elevators and ailerons, a sideslip damper on the rudders and a speed
+// hold on the four engines. Gains by hand on the linear 747; signs: elevator and aileron
+// (right) trailing edge down give nose down and left wing up, rudder positive gives nose left.
+class AttitudeHold {
  public:
-  explicit GroupExcitation(std::uint64_t seed) : engine_(seed) {}
-  const Eigen::VectorXd& next() {
-    for (std::size_t g = 0; g < kGroups; ++g) {
-      if (hold_[g]-- <= 0) {
-        level_[g] = kStd[g] * (2 * uniform() - 1) * std::sqrt(3.0);
-        hold_[g] = 10 + static_cast<int>(engine_() % 21);
-      }
-    }
+  explicit AttitudeHold(const Eigen::VectorXd& y_trim) : y_trim_(y_trim) {}
+  // Command deviations for the next 0.1 s from the measurement at t_s.
+  const Eigen::VectorXd& step(double t_s, const Eigen::VectorXd& y) {
+    using aircraft::Output;
+    const auto at = [&](Output o) { return y[static_cast<Eigen::Index>(aircraft::index(o))] - y_trim_[static_cast<Eigen::Index>(aircraft::index(o))]; };
+    const double phi = at(Output::phi), theta = at(Output::theta), psi = at(Output::psi);
+    const double V = at(Output::V_tas), alpha = at(Output::alpha), beta = at(Output::beta);
+    const double h = at(Output::h);
+    const double psi_ref = t_s >= 100 ? 120 * kDeg : 0.0;
+    const double h_ref = t_s >= 200 ? -880.0 : 0.0;
+    const double climb_mps = 92.6 * (theta - alpha);
+    // Attitude references limited in angle and rate, as an outer loop flies a manoeuvre.
+    const double theta_target = std::clamp(0.002 * (h_ref - h) - 0.01 * climb_mps, -6 * kDeg, 6 * kDeg);
+    const double phi_target = std::clamp(0.6 * (psi_ref - psi), -15 * kDeg, 15 * kDeg);
+    theta_ref_ += std::clamp(theta_target - theta_ref_, -1 * kDeg * kDt, 1 * kDeg * kDt);
+    phi_ref_ += std::clamp(phi_target - phi_ref_, -3 * kDeg * kDt, 3 * kDeg * kDt);
+    const double theta_ref = theta_ref_, phi_ref = phi_ref_;
+    const double theta_rate = first_ ? 0.0 : (theta - theta_prev_) / kDt;
+    const double phi_rate = first_ ? 0.0 : (phi - phi_prev_) / kDt;
+    first_ = false;
+    theta_prev_ = theta;
+    phi_prev_ = phi;
+    const double elevator = std::clamp(2.0 * (theta - theta_ref) + 1.0 * theta_rate, -15 * kDeg, 15 * kDeg);
+    const double aileron = std::clamp(1.0 * (phi - phi_ref) + 0.5 * phi_rate, -15 * kDeg, 15 * kDeg);
+    const double rudder = std::clamp(-1.0 * beta, -15 * kDeg, 15 * kDeg);
+    const double epr = std::clamp(-0.02 * V, -0.3, 0.3);
     du_.setZero();
     auto set = [&](Control c, double v) { du_[static_cast<Eigen::Index>(aircraft::index(c))] = v; };
     for (Control c : {Control::right_inner_elevator, Control::left_inner_elevator,
-                      Control::right_outer_elevator, Control::left_outer_elevator}) set(c, level_[0]);
-    set(Control::right_inner_aileron, level_[1]);
-    set(Control::right_outer_aileron, level_[1]);
-    set(Control::left_inner_aileron, -level_[1]);
-    set(Control::left_outer_aileron, -level_[1]);
-    set(Control::upper_rudder, level_[2]);
-    set(Control::lower_rudder, level_[2]);
-    for (Control c : {Control::engine_1, Control::engine_2, Control::engine_3, Control::engine_4}) set(c, level_[3]);
+                      Control::right_outer_elevator, Control::left_outer_elevator}) set(c, elevator);
+    set(Control::right_inner_aileron, aileron);
+    set(Control::right_outer_aileron, aileron);
+    set(Control::left_inner_aileron, -aileron);
+    set(Control::left_outer_aileron, -aileron);
+    set(Control::upper_rudder, rudder);
+    set(Control::lower_rudder, rudder);
+    for (Control c : {Control::engine_1, Control::engine_2, Control::engine_3, Control::engine_4}) set(c, epr);
     return du_;
   }
 
  private:
-  static constexpr std::size_t kGroups = 4;
-  static constexpr std::array<double, kGroups> kStd = {0.5 * kDeg, 0.5 * kDeg, 0.5 * kDeg, 0.005};
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  std::mt19937_64 engine_;
-  std::array<double, kGroups> level_{};
-  std::array<int, kGroups> hold_{};
+  Eigen::VectorXd y_trim_;
   Eigen::VectorXd du_ = Eigen::VectorXd::Zero(aircraft::kNumControls);
+  double theta_prev_ = 0, phi_prev_ = 0, theta_ref_ = 0, phi_ref_ = 0;
+  bool first_ = true;
 };
 
 struct Outcome {
@@ -186,6 +185,7 @@ struct Outcome {
   double first_time_s = std::numeric_limits<double>::quiet_NaN();
   FaultMode final{};
   Eigen::VectorXd parameters;
+  Eigen::VectorXd y_end;
 };
 
 const ModelSet& model_set() {
@@ -194,19 +194,24 @@ const ModelSet& model_set() {
   return set;
 }
 
-Outcome run(std::uint64_t seed, double duration_s,
-            const std::function<void(double, Linear747&)>& fault) {
+// A fault pins surfaces of the truth: it sets their servo deviations and the commands the truth
+// servos see (so they hold there through the step); the classifier still gets the controller's.
+using Fault = std::function<void(double t_s, Eigen::VectorXd& du_truth, Linear747& plant)>;
+
+Outcome run(std::uint64_t seed, double duration_s, const Fault& fault) {
   Linear747 plant(seed);
-  GroupExcitation excitation(seed + 1);
+  AttitudeHold controller(model_set().y_op);
   Classifier classifier(model_set(), classifier_params());
   const Eigen::VectorXd u_trim =
       Eigen::Map<const Eigen::VectorXd>(paper_trim().u.values.data(), aircraft::kNumControls);
   Outcome out;
+  Eigen::VectorXd y = model_set().y_op, du_truth;
   for (int k = 1; k <= static_cast<int>(std::lround(duration_s / kDt)); ++k) {
     const double t = k * kDt;
-    const Eigen::VectorXd du = excitation.next();
-    const Eigen::VectorXd y = plant.step(du);
-    fault(t, plant);
+    const Eigen::VectorXd du = controller.step(t - kDt, y);
+    du_truth = du;
+    fault(t - kDt, du_truth, plant);
+    y = plant.step(du_truth);
     classifier.step(t, y, u_trim + du);
     if (out.first.nominal() && !classifier.mode().nominal()) {
       out.first = classifier.mode();
@@ -215,7 +220,27 @@ Outcome run(std::uint64_t seed, double duration_s,
   }
   out.final = classifier.mode();
   out.parameters = classifier.parameters();
+  out.y_end = y;
   return out;
+}
+
+void no_fault(double, Eigen::VectorXd&, Linear747&) {}
+
+// Pins the surfaces `controls` at the absolute position position_rad(t) from kFaultTime_s on.
+Fault pinned(std::vector<Control> controls, std::function<double(double t_s, double start_rad)> position_rad) {
+  auto start = std::make_shared<std::vector<double>>(controls.size(), 0.0);
+  return [=](double t, Eigen::VectorXd& du, Linear747& plant) {
+    for (std::size_t i = 0; i < controls.size(); ++i) {
+      const double trim_rad = paper_trim().u[controls[i]];
+      if (t < kFaultTime_s) {
+        (*start)[i] = trim_rad + plant.servo_deviation(controls[i]);
+        continue;
+      }
+      const double deviation = position_rad(t, (*start)[i]) - trim_rad;
+      plant.servo_deviation(controls[i]) = deviation;
+      du[static_cast<Eigen::Index>(aircraft::index(controls[i]))] = deviation;
+    }
+  };
 }
 
 TEST(B747Models, SetHasTheFourModelsAndTheirParameters) {
@@ -256,23 +281,73 @@ TEST(B747Models, ReductionKeepsTheLowFrequencyResponse) {
   }
 }
 
-TEST(B747Models, RudderRunawayIsUnanticipated) {
-  double start = 0;
-  const Outcome out = run(31, 40, [&](double t, Linear747& plant) {
-    double& upper = plant.servo_deviation(Control::upper_rudder);
-    if (t < kFaultTime_s) {
-      start = upper;
-      return;
+
+TEST(B747Models, ConfigLoads) {
+  const FdiConfig& c = fdi_config();
+  EXPECT_EQ(c.models.sample_time_s, 0.1);
+  EXPECT_EQ(c.classifier.sample_time_s, 0.1);
+  EXPECT_GT(c.classifier.weight_floor, 100 * c.classifier.onset_probability);
+  EXPECT_NO_THROW(Classifier(model_set(), c.classifier));
+}
+
+// The attitude holds fly the paper's trajectory on the linear truth (so the commands below are
+// a closed loop's, and the tests' premise holds).
+TEST(B747Models, HarnessFliesThePaperTrajectory) {
+  const Outcome out = run(5, 300, no_fault);
+  const Eigen::VectorXd dy = out.y_end - model_set().y_op;
+  std::printf("[ 747 harness ] at 300 s: dpsi %.1f deg, dh %.1f m, dV %.2f m/s\n", dy[2] / kDeg,
+              dy[6], dy[3]);
+  EXPECT_NEAR(dy[2], 120 * kDeg, 3 * kDeg);
+  EXPECT_LT(dy[6], -600);  // descending (from 980 m towards 100 m; 100 s are not enough)
+  EXPECT_NEAR(dy[3], 0, 8);
+}
+
+// Nominal flights over the whole trajectory with Table 2 noise and turbulence: no declaration.
+TEST(B747Models, NominalFlightsDeclareNothing) {
+  constexpr int kSeeds = 20;
+  int declared = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const Outcome out = run(static_cast<std::uint64_t>(100 + seed), 300, no_fault);
+    if (!out.first.nominal()) {
+      ++declared;
+      std::printf("[ 747 nominal ] seed %d: mode %d at %.1f s\n", seed, out.first.value, out.first_time_s);
     }
-    const double trim_rad = paper_trim().u[Control::upper_rudder];
-    const double position = std::max(-25 * kDeg - trim_rad, start - 50 * kDeg * (t - kFaultTime_s));
-    upper = position;
-    plant.servo_deviation(Control::lower_rudder) = position;
-  });
-  std::printf("[ 747 rudder runaway ] first mode %d at %.1f s (onset %.0f s)\n", out.first.value,
-              out.first_time_s, kFaultTime_s);
-  EXPECT_EQ(out.first, FaultMode{FaultMode::kUnanticipated});
-  EXPECT_LT(out.first_time_s, kFaultTime_s + 8);  // the paper: declared 5.2 s after onset
+  }
+  std::printf("[ 747 nominal ] %d declarations in %d flights of 300 s\n", declared, kSeeds);
+  EXPECT_EQ(declared, 0);
+}
+
+const std::vector<Control> kElevators = {Control::right_inner_elevator, Control::left_inner_elevator,
+                                         Control::right_outer_elevator, Control::left_outer_elevator};
+
+// The paper's Sec. V.B: all four elevators lock at 2.33 deg at T = 18 s; classified at 28 s.
+TEST(B747Models, ElevatorLockIsClassifiedWithItsAngle) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const Outcome out = run(seed, 60, pinned(kElevators, [](double, double) { return 2.33 * kDeg; }));
+    const double angle = out.parameters[0];  // elevator_lock.position
+    std::printf("[ 747 elevator lock ] seed %llu: mode %d at %.1f s (onset %.0f s), angle %.3f deg\n",
+                static_cast<unsigned long long>(seed), out.first.value, out.first_time_s, kFaultTime_s,
+                angle / kDeg);
+    EXPECT_EQ(out.first, FaultMode{1});
+    EXPECT_EQ(out.final, FaultMode{1});
+    EXPECT_LT(out.first_time_s, kFaultTime_s + 10);
+    EXPECT_NEAR(angle, 2.33 * kDeg, 0.1 * kDeg);
+  }
+}
+
+// The paper's Sec. V.C: both rudders run away at 50 deg/s to −25 deg at T = 18 s; declared
+// unanticipated at 23.2 s.
+TEST(B747Models, RudderRunawayIsUnanticipated) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const Outcome out = run(seed, 40, pinned({Control::upper_rudder, Control::lower_rudder},
+                                             [](double t, double start_rad) {
+                                               return std::max(-25 * kDeg, start_rad - 50 * kDeg * (t - kFaultTime_s));
+                                             }));
+    std::printf("[ 747 rudder runaway ] seed %llu: first mode %d at %.1f s (onset %.0f s)\n",
+                static_cast<unsigned long long>(seed), out.first.value, out.first_time_s, kFaultTime_s);
+    EXPECT_EQ(out.first, FaultMode{FaultMode::kUnanticipated});
+    EXPECT_LT(out.first_time_s, kFaultTime_s + 5.2);
+  }
 }
 
 }  // namespace

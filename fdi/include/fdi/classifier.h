@@ -1,8 +1,9 @@
 // The multiple-model fault classifier (paper Sec. II.B) at the 10 Hz rate: an IMM over the
 // model set gives the model weights; windowed normalised-innovation-squared (NIS) chi-square
 // tests say which models explain the data. Decision, latched with its time:
-//   anticipated fault k  when model k has weight >= weight_threshold and passes its NIS test
-//                        for anticipated_dwell_s;
+//   anticipated fault k  when model k has weight >= weight_threshold, passes its NIS test and
+//                        beats the nominal model by evidence_log_likelihood_ratio over the NIS
+//                        window, for anticipated_dwell_s;
 //   unanticipated        when every model, nominal included, fails its NIS test for
 //                        unanticipated_dwell_s (also after an anticipated declaration: the
 //                        fault then was not the anticipated one).
@@ -30,6 +31,11 @@ struct ClassifierParams {
   double nis_window_s = 0;                 // window of the summed NIS, W = round(window / T)
   double nis_false_alarm_probability = 0;  // per test, under the tested model: the χ²(W·p) tail
   double unanticipated_dwell_s = 0;
+  // Evidence for an anticipated declaration: Σ over the NIS window of ln Λ_k − ln Λ_nominal.
+  // A surface locked where its command sits explains the data exactly as well as the nominal
+  // (ratio ≈ 0); only a command that moves while the response does not follow builds the ratio.
+  // Optional, default 0 (the weight alone decides).
+  double evidence_log_likelihood_ratio = 0;
 
   template <class V>
   void visit(V& v) {
@@ -43,6 +49,7 @@ struct ClassifierParams {
     v.field("nis_window_s", nis_window_s, 1e-3, 100.0);
     v.field("nis_false_alarm_probability", nis_false_alarm_probability, 1e-15, 0.5);
     v.field("unanticipated_dwell_s", unanticipated_dwell_s, 0.0, 100.0);
+    v.optional("evidence_log_likelihood_ratio", evidence_log_likelihood_ratio, 0.0, 1e6);
   }
   template <class C>
   void check(C& c) const {
@@ -77,6 +84,8 @@ class Classifier {
   const Eigen::VectorXd& nis_window() const { return nis_window_; }   // summed over the window
   double nis_threshold() const { return nis_threshold_; }             // χ²(W·p) quantile
   bool nis_window_full() const { return samples_ >= window_; }
+  // Σ over the same window of ln Λ_j − ln Λ_nominal, per model ([0] is 0).
+  const Eigen::VectorXd& log_likelihood_ratio_window() const { return llr_window_; }
   // Every fault model's parameters (stuck positions, runaway rates), estimated by its filter.
   const std::vector<std::string>& parameter_labels() const { return parameter_labels_; }
   const Eigen::VectorXd& parameters() const { return parameters_; }
@@ -91,8 +100,8 @@ class Classifier {
   Eigen::Index window_ = 0;
   int anticipated_dwell_steps_ = 0, unanticipated_dwell_steps_ = 0;
   double nis_threshold_ = 0;
-  Eigen::MatrixXd nis_history_;  // window_ x N ring buffer
-  Eigen::VectorXd nis_window_, parameters_, du_, dy_;
+  Eigen::MatrixXd nis_history_, llr_history_;  // window_ x N ring buffers
+  Eigen::VectorXd nis_window_, llr_window_, parameters_, du_, dy_;
   Eigen::Index samples_ = 0;
   Eigen::Index candidate_ = 0;
   int candidate_steps_ = 0, unexplained_steps_ = 0;
