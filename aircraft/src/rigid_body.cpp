@@ -1,6 +1,7 @@
 #include "aircraft/rigid_body.h"
 
 #include <Eigen/Geometry>
+
 #include "aircraft/atmosphere.h"
 #include "aircraft/state.h"
 
