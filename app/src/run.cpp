@@ -1,0 +1,81 @@
+#include "app/run.h"
+
+#include <chrono>
+#include <memory>
+
+#include "app/config_writer.h"
+#include "app/flight.h"
+#include "app/progress.h"
+#include "plant_channels.h"
+
+namespace b747::app {
+namespace {
+
+FlightSetup setup_of(const Scenario& s, const aircraft::Model& model, int seed) {
+  FlightSetup setup;
+  setup.model = &model;
+  setup.initial = s.initial;
+  setup.turbulence = s.turbulence;
+  setup.wind = s.wind;
+  setup.sensors = s.sensors;
+  setup.integrator = s.integrator;
+  for (const FaultEvent& f : s.faults) setup.faults.push_back({f.t_s, f.fault});
+  setup.references = s.references;
+  setup.seed = static_cast<std::uint64_t>(seed);
+  return setup;
+}
+
+}  // namespace
+
+RunSummary fly(const Scenario& scenario, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const aircraft::Model model = aircraft::build_model(*scenario.aircraft);
+  const FlightSetup setup = setup_of(scenario, model, options.seed);
+  Flight flight(setup);
+
+  RunLog log(options.log_path, LogOptions{.deflate_level = scenario.log.deflate_level});
+  log.set_attribute("scenario", options.resolved_yaml);
+  log.set_attribute("scenario_name", scenario.name);
+  log.set_attribute("seed", options.seed);
+  log.set_attribute("sample_convention", "x(t_k) and the inputs applied on [t_k, t_k+1)");
+  PlantChannels plant_log(log.group("/plant", 1.0 / kTick_s));
+  std::unique_ptr<FlightController> controller;
+  if (scenario.controller.kind == ControllerKind::spc)
+    controller = std::make_unique<SpcFlight>(**scenario.controller.spc, setup, flight.trim(), &log);
+  flight.set_controller(controller.get());
+  flight.set_recorder([&](const TickRecord& r) { plant_log.record(r.tick.t_s, r.flight, r.commands); });
+  flight.set_fault_listener([&](double t_s, const aircraft::FaultSpec& f) { log.event(t_s, "fault", to_yaml(f)); });
+  Progress progress(scenario.duration_s, options.show_progress);
+  flight.set_progress([&](double t_s) { progress.update(t_s); });
+
+  RunSummary summary;
+  try {
+    if (flight.run(scenario.duration_s, options.stop) == LoopEnd::interrupted) {
+      summary.status = RunStatus::interrupted;
+      summary.message = "interrupted by a signal";
+      summary.exit_code = ExitCode::interrupted;
+    } else {
+      summary.status = RunStatus::completed;
+      summary.message = "flown to the end";
+    }
+  } catch (const IntegrationError& e) {
+    summary.status = RunStatus::diverged;
+    summary.message = e.what();
+    summary.exit_code = ExitCode::numerical;
+  } catch (const EnvelopeExceeded& e) {
+    summary.status = RunStatus::diverged;
+    summary.message = e.what();
+    summary.exit_code = ExitCode::numerical;
+  }
+  progress.finish();
+  summary.end_time_s = flight.end_time_s();
+  summary.integrator = flight.integrator_stats();
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  log.set_attribute("end_time_s", summary.end_time_s);
+  log.set_attribute("integrator_steps", summary.integrator.steps);
+  log.set_attribute("integrator_rhs_evaluations", summary.integrator.rhs_evaluations);
+  log.close(summary.status, summary.message);
+  return summary;
+}
+
+}  // namespace b747::app
