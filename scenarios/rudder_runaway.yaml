@@ -16,6 +16,7 @@ initial:
 controller:
   kind: spc
   spc: ../config/spc_default.yaml
+  baseline: ../config/baseline_autopilot.yaml   # --set controller.kind=baseline flies it
 references:
   - {t_s: 100, psi_deg: 300}
   - {t_s: 200, h_m: 100}

@@ -132,5 +132,8 @@ int main(int argc, char** argv) {
   } catch (const LogError& e) {
     std::cerr << "b747sim: " << e.what() << '\n';
     return to_int(ExitCode::io);
+  } catch (const std::exception& e) {
+    std::cerr << "b747sim: internal error: " << e.what() << '\n';
+    return to_int(ExitCode::internal);
   }
 }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 
+#include "app/baseline_flight.h"
 #include "app/config_writer.h"
 #include "app/flight.h"
 #include "app/progress.h"
@@ -10,6 +11,18 @@
 
 namespace b747::app {
 namespace {
+
+// The conventional autopilot as the run's controller.
+class BaselineController : public FlightController {
+ public:
+  BaselineController(const control::BaselineParams& params, const aircraft::Commands& trim) : flight_(params, trim) {}
+  void step(double, const aircraft::Outputs& measured, const Setpoints& refs, aircraft::Commands& commands) override {
+    commands = flight_.step(measured, refs, kTick_s * kTicksPerControlStep);
+  }
+
+ private:
+  BaselineFlight flight_;
+};
 
 FlightSetup setup_of(const Scenario& s, const aircraft::Model& model, int seed) {
   FlightSetup setup;
@@ -42,9 +55,6 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
   log.set_attribute("sample_convention", "x(t_k) and the inputs applied on [t_k, t_k+1)");
   PlantChannels plant_log(log.group("/plant", 1.0 / kTick_s));
   std::unique_ptr<FlightController> controller;
-  if (scenario.controller.kind == ControllerKind::spc)
-    controller = std::make_unique<SpcFlight>(**scenario.controller.spc, setup, flight.trim(), &log);
-  flight.set_controller(controller.get());
   flight.set_recorder([&](const TickRecord& r) {
     plant_log.record(r.tick.t_s, r.flight, r.commands);
     if (live.enabled() && r.tick.k % live_every == 0) live.send(r.tick.t_s, r.flight, r.tick.x);
@@ -55,6 +65,12 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
 
   RunSummary summary;
   try {
+    // the SPC flies its identification flights here: they can diverge like the run itself
+    if (scenario.controller.kind == ControllerKind::spc)
+      controller = std::make_unique<SpcFlight>(**scenario.controller.spc, setup, flight.trim(), &log);
+    if (scenario.controller.kind == ControllerKind::baseline)
+      controller = std::make_unique<BaselineController>(**scenario.controller.baseline, flight.trim().u);
+    flight.set_controller(controller.get());
     if (flight.run(scenario.duration_s, options.stop) == LoopEnd::interrupted) {
       summary.status = RunStatus::interrupted;
       summary.message = "interrupted by a signal";

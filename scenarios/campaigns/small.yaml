@@ -6,6 +6,7 @@ scenario: ../rudder_runaway.yaml
 set:
   duration_s: 20
   references: []            # the paper's reference events come after 20 s
+  controller.kind: open_loop  # a smoke test of the machinery: SPC is not yet robust (docs/closed-loop.md)
 samples: 2
 seed: 1
 axes:

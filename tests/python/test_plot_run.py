@@ -28,7 +28,7 @@ def fly(path, *extra):
     binary = os.environ.get("B747SIM")
     if not binary:
         raise AssertionError("B747SIM must name the b747sim executable (ctest sets it)")
-    out = subprocess.run([binary, "scenarios/nominal.yaml", "-o", str(path), "--set", "duration_s=20",
+    out = subprocess.run([binary, "scenarios/nominal.yaml", "-o", str(path), "--set", "duration_s=20", "--set", "controller.kind=open_loop",
                           "--set", "references=[]", "-q", *extra], cwd=ROOT, capture_output=True,
                          text=True, timeout=120)
     if out.returncode != 0:

@@ -17,6 +17,7 @@
 #include "app/cvode_integrator.h"
 #include "app/references.h"
 #include "app/spc_flight.h"
+#include "control/baseline_autopilot.h"
 
 namespace b747::app {
 
@@ -34,19 +35,26 @@ struct FaultEvent {
 };
 
 // open_loop holds the trim commands (for open-loop checks); spc is the paper's
-// fault-tolerant controller, configured by its own file.
-enum class ControllerKind { open_loop, spc };
+// fault-tolerant controller; baseline the conventional autopilot the paper compares with.
+// Each is configured by its own file; a scenario may name both, so `--set controller.kind=...`
+// switches between them.
+enum class ControllerKind { open_loop, spc, baseline };
 
 struct ControllerChoice {
   ControllerKind kind = ControllerKind::open_loop;
   std::optional<Included<SpcFlightParams>> spc;
+  std::optional<Included<control::BaselineParams>> baseline;
 
   template <class V> void visit(V& v) {
-    v.choice("kind", kind, {{"open_loop", ControllerKind::open_loop}, {"spc", ControllerKind::spc}});
+    v.choice("kind", kind, {{"open_loop", ControllerKind::open_loop}, {"spc", ControllerKind::spc},
+                            {"baseline", ControllerKind::baseline}});
     v.optional("spc", spc);
+    v.optional("baseline", baseline);
   }
   template <class C> void check(C& c) const {
     if (kind == ControllerKind::spc && !spc) c.fail("spc", "kind spc needs its configuration file (spc: ...)");
+    if (kind == ControllerKind::baseline && !baseline)
+      c.fail("baseline", "kind baseline needs its configuration file (baseline: ...)");
   }
 };
 

@@ -3,7 +3,7 @@
 //   minimise   ½ xᵀ H x + gᵀ x     over x ∈ ℝⁿ
 //   subject to A x ≤ b              (m rows; a row with b = +∞ is inactive and never added)
 //
-// H must be symmetric positive definite (its upper triangle is read). The algorithm is the
+// H must be symmetric positive definite (its lower triangle is read). The algorithm is the
 // Goldfarb–Idnani dual active-set method, warm-started from the previous solve's active set when
 // one exists. A status says how a solve ended; only misuse (wrong sizes) throws. solution(),
 // multipliers() and active_set() describe the last *solved* problem and are never overwritten by
@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Cholesky>
 #include <span>
 #include <vector>
 
@@ -65,15 +66,8 @@ class DenseQp {
                const Eigen::Ref<const Eigen::VectorXd>& g,
                const Eigen::Ref<const Eigen::MatrixXd>& A,
                const Eigen::Ref<const Eigen::VectorXd>& b);
-  // H = UᵀU; false unless H is positive definite.
-  bool factorize(const Eigen::Ref<const Eigen::MatrixXd>& H);
-  // J = L⁻ᵀ, no active rows, x = −H⁻¹g.
-  void start_from_empty_set(const Eigen::Ref<const Eigen::VectorXd>& g,
-                            const Eigen::Ref<const Eigen::VectorXd>& b);
-  // Ax_ = A x and the squared row norms into inv_row_norm_, in one pass over A.
-  void product_and_row_norms(const Eigen::Ref<const Eigen::MatrixXd>& A);
-  // From the squared row norms in inv_row_norm_: skipped rows, 1/‖a_i‖ and b_i/‖a_i‖.
-  QpStatus classify_rows(const Eigen::Ref<const Eigen::VectorXd>& b);
+  QpStatus classify_rows(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                         const Eigen::Ref<const Eigen::VectorXd>& b);
   void load_warm_start(const Eigen::Ref<const Eigen::VectorXd>& g,
                        const Eigen::Ref<const Eigen::MatrixXd>& A,
                        const Eigen::Ref<const Eigen::VectorXd>& b);
@@ -89,7 +83,7 @@ class DenseQp {
   int m_;
   QpSettings settings_;
 
-  Eigen::MatrixXd U_;  // upper Cholesky factor, H = UᵀU (U = Lᵀ)
+  Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::MatrixXd J_;  // L⁻ᵀQ: columns [0, q) span the active normals, [q, n) their H-complement
   Eigen::MatrixXd R_;  // q×q upper-triangular: Jᵀ N_A = [R; 0]
   Eigen::VectorXd x_;
@@ -99,14 +93,12 @@ class DenseQp {
   Eigen::VectorXd z_;              // primal step direction
   Eigen::VectorXd r_;              // dual step direction of the active multipliers
   Eigen::VectorXd w_;              // scratch for solve_on_active_set
-  Eigen::VectorXd Ax_;            // then the scaled violations
-  Eigen::VectorXd inv_row_norm_;  // 1/‖a_i‖, 0 on skipped rows
-  Eigen::VectorXd b_scaled_;      // b_i/‖a_i‖, +∞ on skipped rows
+  Eigen::VectorXd Ax_;
+  Eigen::VectorXd inv_row_norm_;
   std::vector<RowKind> row_kind_;
   std::vector<int> active_;
   int q_ = 0;
   int iterations_ = 0;
-  bool warm_set_conflicts_ = false;
 
   Eigen::VectorXd x_solved_;
   Eigen::VectorXd lambda_solved_;
