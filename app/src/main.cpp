@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/campaign.h"
+#include "app/commands.h"
 #include "app/config_reader.h"
 #include "app/config_writer.h"
 #include "app/interrupt.h"
@@ -85,6 +86,16 @@ int main(int argc, char** argv) {
   CLI::App* campaign = cli.add_subcommand("campaign", "expand a campaign into a run manifest, validating every run");
   campaign->add_option("campaign", campaign_path, "campaign file (YAML)")->required();
   campaign->add_option("-o,--output", manifest_path, "manifest to write (DIR/manifest.txt)")->required();
+  // trim and linearize (app/commands.h)
+  OperatingPointArgs trim_args, linearize_args;
+  CLI::App* trim_cmd = cli.add_subcommand("trim", "trim at the scenario's initial condition and print the trim");
+  CLI::App* linearize_cmd =
+      cli.add_subcommand("linearize", "trim, linearize, write A, B, C, D and the modes to HDF5, print the modes");
+  for (auto [cmd, args] : {std::pair{trim_cmd, &trim_args}, std::pair{linearize_cmd, &linearize_args}}) {
+    cmd->add_option("scenario", args->scenario_path, "scenario file (YAML)")->required();
+    cmd->add_option("--set", args->overrides, "override a scenario key: KEY.PATH=VALUE (repeatable)");
+  }
+  linearize_cmd->add_option("-o,--output", linearize_args.output_path, "HDF5 file to write (lin.h5)")->required();
   // the positional of the fly command must not swallow a subcommand's name
   cli.get_option("scenario")->required(false);
 
@@ -98,6 +109,8 @@ int main(int argc, char** argv) {
   try {
     if (check->parsed()) return check_command(check_args);
     if (campaign->parsed()) return campaign_command(campaign_path, manifest_path);
+    if (trim_cmd->parsed()) return trim_command(trim_args);
+    if (linearize_cmd->parsed()) return linearize_command(linearize_args);
     if (fly_args.scenario_path.empty()) {
       std::cerr << "b747sim: no scenario given (see --help)\n";
       return to_int(ExitCode::usage);
