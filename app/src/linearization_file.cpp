@@ -92,12 +92,13 @@ void write_doubles(hid_t file, const std::string& path, const std::vector<hsize_
   for (const auto& [key, value] : attributes) h5::write_attribute(dataset.get(), path, key, value);
 }
 
+// rows and columns name the vectors ("state", "input", "output"); a derivative row is per second.
 void write_matrix(hid_t file, const std::string& path, const Eigen::MatrixXd& m, const char* rows,
-                  const char* columns, const char* meaning) {
+                  const char* columns, bool rows_are_rates, const char* meaning) {
   const RowMajor c_order = m;  // HDF5 and numpy read row after row
   const std::vector<hsize_t> dims{static_cast<hsize_t>(m.rows()), static_cast<hsize_t>(m.cols())};
-  const std::string units = std::string(path.substr(1)) + "[i, j] in " + rows + "_units[i]" +
-                            (path == "/A" || path == "/B" ? "/s" : "") + " per " + columns + "_units[j]";
+  const std::string units = path.substr(1) + "[i, j] in " + rows + "_units[i]" + (rows_are_rates ? "/s" : "") +
+                            " per " + columns + "_units[j]";
   write_doubles(file, path, dims, c_order.data(),
                 {{"description", meaning},
                  {"rows", std::string(rows) + "_names"},
@@ -161,10 +162,10 @@ void write_linearization(const std::string& path, const Linearization& r) {
   h5::write_attribute(root, "/", "trim_iterations", r.trim_iterations);
   h5::write_attribute(root, "/", "max_step_disagreement", lin.max_step_disagreement);
 
-  write_matrix(root, "/A", lin.A, "state", "state", "state matrix: d(state_i)/dt per unit state_j");
-  write_matrix(root, "/B", lin.B, "state", "input", "input matrix: d(state_i)/dt per unit input_j");
-  write_matrix(root, "/C", lin.C, "output", "state", "output matrix: output_i per unit state_j");
-  write_matrix(root, "/D", lin.D, "output", "input", "feedthrough: output_i per unit input_j");
+  write_matrix(root, "/A", lin.A, "state", "state", true, "state matrix: d(state_i)/dt per unit state_j");
+  write_matrix(root, "/B", lin.B, "state", "input", true, "input matrix: d(state_i)/dt per unit input_j");
+  write_matrix(root, "/C", lin.C, "output", "state", false, "output matrix: output_i per unit state_j");
+  write_matrix(root, "/D", lin.D, "output", "input", false, "feedthrough: output_i per unit input_j");
   write_strings(root, "/state_names", lin.state_names, "rigid body, then the 30 servo positions (Table A1 order)");
   write_strings(root, "/input_names", lin.input_names, "the 30 servo commands (Table A1 order)");
   write_strings(root, "/output_names", lin.output_names, "the paper's Table 2 outputs, noise-free");

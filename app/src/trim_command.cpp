@@ -1,4 +1,5 @@
 // b747sim trim: the trim at a scenario's initial condition, degrees at the edge.
+#include <initializer_list>
 #include <numbers>
 
 #include "app/commands.h"
