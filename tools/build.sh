@@ -4,9 +4,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:-release}
 case "$kind" in
-  release) flags=(-DCMAKE_BUILD_TYPE=Release) ;;
-  asan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DB747SIM_SANITIZE=ON) ;;
+  release) flags=(-DCMAKE_BUILD_TYPE=Release -DB747SIM_WERROR=ON) ;;
+  # no -Werror here: GCC 12's -Wmaybe-uninitialized misfires inside Eigen under the sanitizers
+  asan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DB747SIM_SANITIZE=ON -DB747SIM_WERROR=OFF) ;;
   *) echo "usage: tools/build.sh [release|asan]" >&2; exit 2 ;;
 esac
-cmake -S . -B "build/$kind" -G Ninja -DB747SIM_WERROR=ON "${flags[@]}" >/dev/null
+cmake -S . -B "build/$kind" -G Ninja "${flags[@]}" >/dev/null
 cmake --build "build/$kind" --parallel "$(nproc)"
