@@ -8,6 +8,8 @@
 // active normals, and adds/drops are Givens rotations of J's columns and R's rows.
 #include "control/qp.h"
 
+#include <algorithm>
+
 #include <Eigen/Jacobi>
 #include <cmath>
 #include <limits>
@@ -38,14 +40,14 @@ const char* to_string(QpStatus status) {
 }
 
 DenseQp::DenseQp(int num_variables, int num_constraints, QpSettings settings)
-    : n_(num_variables), m_(num_constraints), settings_(settings) {
+    // constructed in place: assigning a temporary LLT copies its uninitialised status fields
+    : n_(num_variables), m_(num_constraints), settings_(settings), llt_(std::max(num_variables, 1)) {
   if (n_ < 1) throw std::invalid_argument("DenseQp: need at least one variable");
   if (m_ < 0) throw std::invalid_argument("DenseQp: negative number of constraints");
   if (settings_.max_iterations < 0) throw std::invalid_argument("DenseQp: max_iterations < 0");
   if (!(settings_.feasibility_tol > 0.0)) {
     throw std::invalid_argument("DenseQp: feasibility_tol must be positive");
   }
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(n_);
   J_.setZero(n_, n_);
   R_.setZero(n_, n_);
   x_.setZero(n_);
