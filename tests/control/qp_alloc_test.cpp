@@ -89,19 +89,25 @@ class AllocationCounter {
 };
 
 TEST(QpAlloc, CounterSeesMallocNewAndEigen) {
-  long count = 0;
+  void* volatile sink = nullptr;
   {
     AllocationCounter counter;
-    void* raw = std::malloc(64);
-    auto owned = std::make_unique<double[]>(16);
-    Eigen::VectorXd eigen_vector(100);
-    eigen_vector.setOnes();
-    std::vector<int> v(10, 1);
-    count = counter.count();
-    std::free(raw);
-    EXPECT_EQ(eigen_vector.sum() + v[3] + owned[0], 101.0);
+    sink = std::malloc(64);
+    EXPECT_GE(counter.count(), 1) << "malloc";
   }
-  EXPECT_GE(count, 4);  // the hook is live, so a zero below is a real zero
+  std::free(sink);
+  {
+    AllocationCounter counter;
+    auto owned = std::make_unique<double[]>(16);
+    sink = owned.get();
+    EXPECT_GE(counter.count(), 1) << "operator new";
+  }
+  {
+    AllocationCounter counter;
+    Eigen::VectorXd eigen_vector(100);
+    sink = eigen_vector.data();
+    EXPECT_GE(counter.count(), 1) << "Eigen";
+  }
 }
 
 TEST(QpAlloc, SolveDoesNotAllocate) {
