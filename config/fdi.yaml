@@ -7,16 +7,24 @@ models:
   # four 1 s engine lags stay states.
   static_servo_time_constant_s: 0.3
   held_controls: [outer_flaps, inner_flaps, landing_gear]  # the scenarios never move them
-  # Light turbulence (scenarios' MIL-F-8785C "light" at low altitude is ~0.5-1 m/s); 2 s
-  # correlation is L/V for L of ~200 m at 92.6 m/s.
-  turbulence_std_mps: 0.5
-  turbulence_correlation_time_s: 2.0
+  # MIL-F-8785C light turbulence at 980 m, 92.6 m/s (aircraft/src/dryden_scales.cpp):
+  # sigma_u = sigma_v = 1.17 m/s, sigma_w = 0.77 m/s. One sigma for the three axes, 1 m/s.
+  # The correlation time is not L/V (3-11 s) but 0.5 s: what matters to the filter is the
+  # sample-to-sample change, and with tau = 3 s the 10 Hz innovations of V, alpha and beta
+  # in the nonlinear flight were 1.4-1.9 sigma RMS; with 0.5 s they are 0.7-0.8.
+  turbulence_std_mps: 1.0
+  turbulence_correlation_time_s: 0.5
+  # Rotary gusts: sigma_p = 1.9 sigma_w / sqrt(L_w b) = 0.006 rad/s, tau_p = 4 b / (pi V) =
+  # 0.82 s; q and r (high-passed w and v over pi/(4b), pi/(3b)) are of the same size. Without
+  # them every nonlinear flight in light turbulence was declared unanticipated within 5 s.
+  turbulence_rate_std_radps: 0.006
+  turbulence_rate_correlation_time_s: 0.8
   sensor_noise_scale: 1.0            # the paper's Table 2 sensors
   # What the linear reduced model cannot explain, SI, phi theta psi V alpha beta h: the
   # residualised 0.05 s servo lag seen through the tiny Table 2 angle noise. 5e-4 rad on the
   # attitudes: with 2e-4 the nominal model failed its NIS test during the 120 deg turn (5 of 20
   # flights declared unanticipated at 105-113 s); alpha, beta 2e-4 rad; 5 cm/s and 5 cm on V, h.
-  output_model_error_std: [5.0e-4, 5.0e-4, 5.0e-4, 5.0e-2, 2.0e-4, 2.0e-4, 5.0e-2]
+  output_model_error_std: [5.0e-4, 5.0e-4, 5.0e-4, 5.0e-2, 2.0e-4, 2.0e-4, 1.0]
   faults:
     # 1 deg: the spread of a lock angle about the command when the IMM hands a lock model the
     # nominal estimate. With 0.2 deg the lock model took > 3 s to reach a 2.33 deg lock and
@@ -47,3 +55,14 @@ classifier:
   # stabilizer_runaway, 1 aileron_lock) with the other values as here but tracking 0.2 deg,
   # attitude model error 2e-4 rad, dwell 1 s.
   evidence_log_likelihood_ratio: 20
+scheduling:
+  bank_step_rad: 0.087               # 5 deg: the turns bank 25 deg
+  airspeed_step_mps: 5.0
+  altitude_step_m: 200.0             # density: 2 % per 200 m
+  averaging_s: 1.0
+  # Where the aircraft is relative to the new trim, before the first measurement: turbulence-
+  # sized velocities and rates, the attitude and altitude the averaging lags by.
+  restart_velocity_std_mps: 1.0
+  restart_rate_std_radps: 0.01
+  restart_attitude_std_rad: 0.02
+  restart_altitude_std_m: 5.0

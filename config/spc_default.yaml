@@ -11,6 +11,7 @@ outer:
   ki_phi: -0.005
   kd_phi: 0.0
   phi_max_rad: 0.44      # 25 deg bank limit
+  alpha_filter_s: 5.0    # low-pass on the alpha of eq. 1: unfiltered, gusts drive the pitch reference (docs/closed-loop.md)
 excitation:
   switch_probability: 0.2  # PRBS: mean hold 0.5 s
 identification_s: 100      # j = 1000 samples at 10 Hz, as the paper
@@ -31,3 +32,36 @@ nominal:                   # Table 1: aileron, elevator, rudder, engine
   # attitudes; without them 1 of 3 seeds pitched up into stall (docs/closed-loop.md)
   output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]   # phi 35, theta -15, -, V, alpha -5, beta 15 deg, -
   output_max: [0.61, 0.35, 1.0e9, 130, 0.21, 0.26, 1.0e9]        # theta 20, alpha 12 deg
+elevator_lock:             # Table 1: aileron, stabilizer, rudder, engine
+  spc:
+    past_horizon: 20
+    prediction_horizon: 50
+    control_horizon: 5
+    forgetting: 0.999
+    prior_floor: 0.1
+    growth_guard: true
+    output_weight: [1.0e4, 3.0e3, 0, 10.0, 0, 3.0e4, 0]
+    input_weight: [1.0, 1.0, 1.0, 1.0]                   # aileron, stabilizer, rudder (1/rad^2), engine
+    input_rate_weight: [1.0e3, 1.0e3, 1.0e3, 1.0e3]
+  excitation_amplitude: [0.035, 0.009, 0.035, 0.03]     # stabilizer 0.5 deg: its 0.5 deg/s rate limit
+  output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
+  output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]
+  output_max: [0.61, 0.35, 1.0e9, 130, 0.21, 0.26, 1.0e9]
+unanticipated:             # Table 1: aileron, spoiler, elevator, stabilizer, rudder, left engines, right engines
+  spc:
+    past_horizon: 20
+    prediction_horizon: 50
+    control_horizon: 5
+    forgetting: 0.999
+    prior_floor: 0.1
+    growth_guard: true
+    output_weight: [1.0e4, 3.0e3, 0, 10.0, 0, 3.0e4, 0]
+    input_weight: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    input_rate_weight: [1.0e3, 1.0e3, 1.0e3, 1.0e3, 1.0e3, 1.0e3, 1.0e3]
+  excitation_amplitude: [0.035, 0.035, 0.017, 0.009, 0.035, 0.03, 0.03]
+  output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
+  output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]
+  output_max: [0.61, 0.35, 1.0e9, 130, 0.21, 0.26, 1.0e9]
+reconfiguration:
+  elevator_lock_airspeed_increase_mps: 10   # paper Fig. 5 raises V_ref after classification; amount not stated
+  airspeed_reference_rate_mps2: 0.5

@@ -17,6 +17,7 @@ controller:
   kind: spc
   spc: ../config/spc_default.yaml
   baseline: ../config/baseline_autopilot.yaml   # --set controller.kind=baseline flies it
+classifier: ../config/fdi.yaml   # the multiple-model classifier (docs/fdi.md); drives the SPC's reconfiguration
 references:
   - {t_s: 100, psi_deg: 300}
   - {t_s: 200, h_m: 100}

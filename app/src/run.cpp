@@ -5,6 +5,7 @@
 
 #include "app/baseline_flight.h"
 #include "app/config_writer.h"
+#include "app/fault_monitor.h"
 #include "app/flight.h"
 #include "app/progress.h"
 #include "plant_channels.h"
@@ -54,7 +55,8 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
   log.set_attribute("seed", options.seed);
   log.set_attribute("sample_convention", "x(t_k) and the inputs applied on [t_k, t_k+1)");
   PlantChannels plant_log(log.group("/plant", 1.0 / kTick_s));
-  std::unique_ptr<FlightController> controller;
+  std::unique_ptr<FaultMonitor> monitor;
+  std::unique_ptr<FlightController> controller, monitored;
   flight.set_recorder([&](const TickRecord& r) {
     plant_log.record(r.tick.t_s, r.flight, r.commands);
     if (live.enabled() && r.tick.k % live_every == 0) live.send(r.tick.t_s, r.flight, r.tick.x);
@@ -66,11 +68,13 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
   RunSummary summary;
   try {
     // the SPC flies its identification flights here: they can diverge like the run itself
+    if (scenario.classifier) monitor = std::make_unique<FaultMonitor>(**scenario.classifier, model, scenario.initial, flight.trim(), &log);
     if (scenario.controller.kind == ControllerKind::spc)
-      controller = std::make_unique<SpcFlight>(**scenario.controller.spc, setup, flight.trim(), &log);
+      controller = std::make_unique<SpcFlight>(**scenario.controller.spc, setup, flight.trim(), monitor.get(), &log);
     if (scenario.controller.kind == ControllerKind::baseline)
       controller = std::make_unique<BaselineController>(**scenario.controller.baseline, flight.trim().u);
-    flight.set_controller(controller.get());
+    if (monitor) monitored = std::make_unique<MonitoredController>(*monitor, controller.get());
+    flight.set_controller(monitored ? monitored.get() : controller.get());
     if (flight.run(scenario.duration_s, options.stop) == LoopEnd::interrupted) {
       summary.status = RunStatus::interrupted;
       summary.message = "interrupted by a signal";

@@ -1,5 +1,6 @@
 #include "app/spc_flight.h"
 
+#include <algorithm>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -9,8 +10,12 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kControlDt_s = kTick_s * kTicksPerControlStep;
-// identification flights draw their own turbulence and noise: a stream of their own
+// identification flights draw their own turbulence and noise: a stream of their own per mode
 constexpr std::uint64_t kIdentificationStream = 0x1D3A'F11C'0000'0001ULL;
+
+std::uint64_t identification_seed(std::uint64_t run_seed, InputSetKind kind) {
+  return run_seed ^ (kIdentificationStream + static_cast<std::uint64_t>(kind));
+}
 
 std::vector<double> zeros(int n) { return std::vector<double>(static_cast<std::size_t>(n), 0.0); }
 
@@ -20,9 +25,20 @@ void require_size(const std::vector<double>& v, std::size_t n, const char* what)
                                 " values, got " + std::to_string(v.size()));
 }
 
+const SpcModeParams& mode_params(const SpcFlightParams& p, InputSetKind kind) {
+  switch (kind) {
+    case InputSetKind::nominal: return p.nominal;
+    case InputSetKind::elevator_lock: return p.elevator_lock;
+    case InputSetKind::unanticipated: return p.unanticipated;
+  }
+  throw std::logic_error("unknown input set");
+}
+
 }  // namespace
 
 struct SpcFlight::Mode {
+  // The elevator-lock mode is identified on the unfaulted aircraft: its input set leaves the
+  // elevators at trim, exactly where a lock at the trim position would hold them.
   Mode(InputSetKind kind, const SpcModeParams& p, const FlightSetup& setup,
        const aircraft::TrimResult& trim, const aircraft::Outputs& y_trim, const SpcFlightParams& all)
       : set(kind, trim.u),
@@ -31,7 +47,7 @@ struct SpcFlight::Mode {
     require_size(p.excitation_amplitude, static_cast<std::size_t>(set.size()), "excitation_amplitude");
     const int samples = static_cast<int>(std::lround(all.identification_s / kControlDt_s)) + p.spc.past_horizon;
     const IdentificationData data = identification_flight(
-        setup, kind, p.excitation_amplitude, all.excitation, samples, {}, setup.seed ^ kIdentificationStream);
+        setup, kind, p.excitation_amplitude, all.excitation, samples, {}, identification_seed(setup.seed, kind));
     spc.initialise(data.u, data.y);
     Eigen::VectorXd u_min(set.size()), u_max(set.size()), rate_min(set.size()), rate_max(set.size());
     set.limits(*setup.model, kControlDt_s, u_min.data(), u_max.data(), rate_min.data(), rate_max.data());
@@ -74,34 +90,93 @@ struct SpcFlight::Channels {
     min_r11 = g.add("spc/min_diag_r11", "1", "smallest |diag R11| (scaled)");
     cond_r11 = g.add("spc/cond_r11", "1", "max/min |diag R11|");
     slack = g.add("spc/slack", "1", "soft output-constraint slack (scaled)");
+    input_set = g.add_int("spc/input_set", "1", "Table 1 input set flying: labels[k]");
+    g.set_attribute(input_set, "labels", {"nominal", "elevator_lock", "unanticipated"});
   }
 
   LogGroup& g;
   Channel h_ref, psi_ref, phi_ref, theta_ref, V_ref, beta_ref;
-  IntChannel status, qp_status, qp_iterations, rejected;
+  IntChannel status, qp_status, qp_iterations, rejected, input_set;
   Channel innovation, growth, min_r11, cond_r11, slack;
 };
 
+// The last p samples of (commands applied after y_k, y_k), for a bumpless switch: the new
+// mode's past window is these samples seen through its own input set.
+struct SpcFlight::History {
+  explicit History(int p) : commands(static_cast<std::size_t>(p)), outputs(static_cast<std::size_t>(p)) {}
+  void push(const aircraft::Commands& u, const aircraft::Outputs& y) {
+    commands[next] = u;
+    outputs[next] = y;
+    next = (next + 1) % commands.size();
+    size = std::min(size + 1, commands.size());
+  }
+  bool full() const { return size == commands.size(); }
+  std::vector<aircraft::Commands> commands;
+  std::vector<aircraft::Outputs> outputs;
+  std::size_t next = 0, size = 0;
+};
+
+InputSetKind input_set_for(fdi::FaultMode mode, const std::string& fault_label) {
+  if (mode.nominal()) return InputSetKind::nominal;
+  if (mode.anticipated() && fault_label == "elevator_lock") return InputSetKind::elevator_lock;
+  return InputSetKind::unanticipated;
+}
+
 SpcFlight::SpcFlight(const SpcFlightParams& params, const FlightSetup& setup,
-                     const aircraft::TrimResult& trim, RunLog* log)
+                     const aircraft::TrimResult& trim, const FaultMonitor* monitor, RunLog* log)
     : params_(params),
+      setup_(setup),
+      trim_(trim),
+      monitor_(monitor),
+      log_(log),
       outer_(params.outer),
       y_(static_cast<Eigen::Index>(aircraft::kNumOutputs)),
       r_(static_cast<Eigen::Index>(aircraft::kNumOutputs)) {
   const aircraft::Data data = aircraft::make_data(*setup.model);
-  const aircraft::Outputs y_trim = aircraft::true_outputs(aircraft::observe(*setup.model, data, trim.x.data()));
-  active_ = std::make_unique<Mode>(InputSetKind::nominal, params.nominal, setup, trim, y_trim, params);
+  y_trim_ = aircraft::true_outputs(aircraft::observe(*setup.model, data, trim.x.data()));
+  active_ = std::make_unique<Mode>(InputSetKind::nominal, params.nominal, setup, trim, y_trim_, params);
+  history_ = std::make_unique<History>(params.nominal.spc.past_horizon);
   if (log) channels_ = std::make_unique<Channels>(*log);
 }
 
 SpcFlight::~SpcFlight() = default;
 
+InputSetKind SpcFlight::active_set() const { return active_->set.kind(); }
+
+void SpcFlight::reconfigure(double t_s, InputSetKind kind) {
+  auto next = std::make_unique<Mode>(kind, mode_params(params_, kind), setup_, trim_, y_trim_, params_);
+  const int p = next->spc.params().past_horizon;
+  if (history_->full() && static_cast<std::size_t>(p) <= history_->size) {
+    Eigen::MatrixXd u_past(next->set.size(), p), y_past(static_cast<Eigen::Index>(aircraft::kNumOutputs), p);
+    const std::size_t n = history_->commands.size();
+    for (int k = 0; k < p; ++k) {
+      const std::size_t i = (history_->next + n - static_cast<std::size_t>(p) + static_cast<std::size_t>(k)) % n;
+      next->set.read(history_->commands[i], u_past.col(k).data());
+      for (std::size_t o = 0; o < aircraft::kNumOutputs; ++o)
+        y_past(static_cast<Eigen::Index>(o), k) = history_->outputs[i].values[o];
+    }
+    next->spc.reset(u_past, y_past);
+  }
+  active_ = std::move(next);
+  if (log_) log_->event(t_s, "reconfiguration", std::string("input set ") + std::string(to_string(kind)));
+}
+
 void SpcFlight::step(double t_s, const aircraft::Outputs& measured, const Setpoints& refs,
                      aircraft::Commands& commands) {
   using aircraft::Output;
+  if (monitor_ && !(monitor_->mode() == handled_)) {
+    handled_ = monitor_->mode();
+    const std::string label = handled_.anticipated() ? monitor_->fault_label(handled_) : std::string();
+    const InputSetKind kind = input_set_for(handled_, label);
+    if (kind != active_->set.kind()) reconfigure(t_s, kind);
+    if (kind == InputSetKind::elevator_lock)
+      airspeed_offset_target_mps_ = params_.reconfiguration.elevator_lock_airspeed_increase_mps;
+  }
+  const double max_change = params_.reconfiguration.airspeed_reference_rate_mps2 * kControlDt_s;
+  airspeed_offset_mps_ += std::clamp(airspeed_offset_target_mps_ - airspeed_offset_mps_, -max_change, max_change);
   const control::OuterLoopCommand c = outer_.step(kControlDt_s, measured[Output::h], refs.h_m,
                                                   measured[Output::psi], refs.psi_rad,
-                                                  measured[Output::alpha], refs.V_tas_mps);
+                                                  measured[Output::alpha], refs.V_tas_mps + airspeed_offset_mps_);
   for (std::size_t o = 0; o < aircraft::kNumOutputs; ++o) y_[static_cast<Eigen::Index>(o)] = measured.values[o];
   // only φ, θ, V and β carry weight (paper Sec. V); the others are references to themselves
   r_ = y_;
@@ -111,17 +186,19 @@ void SpcFlight::step(double t_s, const aircraft::Outputs& measured, const Setpoi
   r_[static_cast<Eigen::Index>(aircraft::index(Output::beta))] = 0.0;
   const Eigen::VectorXd& u = active_->spc.step(y_, r_);
   active_->set.apply(u.data(), commands);
+  history_->push(commands, measured);
 
   if (!channels_) return;
   Channels& ch = *channels_;
   const control::SpcStepReport& rep = active_->spc.report();
   const control::SpcHealth& health = active_->spc.health();
   ch.g.begin_sample(t_s);
+  ch.g.set(ch.input_set, static_cast<std::int32_t>(active_->set.kind()));
   ch.g.set(ch.h_ref, refs.h_m);
   ch.g.set(ch.psi_ref, refs.psi_rad * kDeg);
   ch.g.set(ch.phi_ref, c.phi_ref_rad * kDeg);
   ch.g.set(ch.theta_ref, c.theta_ref_rad * kDeg);
-  ch.g.set(ch.V_ref, c.V_tas_ref_mps);
+  ch.g.set(ch.V_ref, c.V_tas_ref_mps);  // with the fault-mode raise
   ch.g.set(ch.beta_ref, 0.0);
   ch.g.set(ch.status, static_cast<std::int32_t>(rep.status));
   ch.g.set(ch.qp_status, static_cast<std::int32_t>(rep.qp_status));

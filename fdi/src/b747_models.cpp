@@ -14,8 +14,8 @@ namespace {
 using aircraft::Control;
 
 // Linearisation state layout (aircraft/linearize.h): 12 rigid states, then the 30 servos.
-constexpr Eigen::Index kLinU = 0, kLinXNorth = 9, kLinYEast = 10;
-constexpr Eigen::Index kNumGust = 3;
+constexpr Eigen::Index kLinU = 0, kLinP = 3, kLinXNorth = 9, kLinYEast = 10;
+constexpr Eigen::Index kNumGustVelocities = 3, kNumGust = 6;  // u v w, then p q r
 
 Eigen::MatrixXd rows_cols(const Eigen::MatrixXd& m, const std::vector<Eigen::Index>& rows,
                           const std::vector<Eigen::Index>& cols) {
@@ -114,36 +114,49 @@ ReducedModel reduce(const aircraft::Model& model, const aircraft::LinearModel& l
     throw std::invalid_argument("reduce: the outputs read the commands directly (D != 0)");
   }
   // A gust changes the air-relative velocity: it acts on the aerodynamic rows as −∂f/∂v_body.
-  // The altitude rate is kinematic (inertial velocity): no gust term.
-  reduced.G = -reduced.A.middleCols(kLinU, kNumGust);
+  // The altitude rate is kinematic (inertial velocity): no gust term. A rotary gust changes the
+  // air-relative rates of the aerodynamic damping: −∂f/∂ω_body on the moment rows only (at a
+  // wings-level trim the inertial coupling terms vanish there; the small rate derivatives of
+  // the forces are left to the model error).
+  reduced.G = Eigen::MatrixXd::Zero(reduced.A.rows(), kNumGust);
+  reduced.G.leftCols(kNumGustVelocities) = -reduced.A.middleCols(kLinU, kNumGustVelocities);
   for (std::size_t r = 0; r < reduced.state_names.size(); ++r) {
-    if (reduced.state_names[r] == "h_m") reduced.G.row(static_cast<Eigen::Index>(r)).setZero();
+    const std::string& name = reduced.state_names[r];
+    const auto row = static_cast<Eigen::Index>(r);
+    if (name == "h_m") reduced.G.row(row).setZero();
+    if (name == "p_radps" || name == "q_radps" || name == "r_radps")
+      reduced.G.block(row, kNumGustVelocities, 1, 3) = -reduced.A.block(row, kLinP, 1, 3);
   }
   return reduced;
 }
 
 ModelSet build_b747_model_set(const aircraft::Model& model, const aircraft::Data& data,
                               const aircraft::TrimResult& trim, const B747ModelParams& params) {
-  if (!(params.sample_time_s > 0) || !(params.turbulence_correlation_time_s > 0)) {
+  if (!(params.sample_time_s > 0) || !(params.turbulence_correlation_time_s > 0) ||
+      !(params.turbulence_rate_correlation_time_s > 0)) {
     throw std::invalid_argument("B747ModelParams: sample time and correlation time must be > 0");
   }
   const aircraft::LinearModel lin = aircraft::linearize(model, data, trim.x, trim.u);
   const ReducedModel r = reduce(model, lin, params);
   const Eigen::Index n = r.A.rows(), na = n + kNumGust, m = r.B.cols(), p = r.C.rows();
 
-  // Turbulence as three first-order Gauss–Markov states (stationary σ, time constant τ) that
-  // act through the air-relative velocity on the dynamics and on V, α, β.
+  // Turbulence as six first-order Gauss–Markov states (stationary σ, time constant τ): three
+  // velocities that act through the air-relative velocity on the dynamics and on V, α, β, and
+  // three rotary gusts that act on the moments.
   const double tau = params.turbulence_correlation_time_s;
+  const double tau_rate = params.turbulence_rate_correlation_time_s;
   Eigen::MatrixXd Ac = Eigen::MatrixXd::Zero(na, na), Bc = Eigen::MatrixXd::Zero(na, m);
   Eigen::MatrixXd Cc(p, na), Qc = Eigen::MatrixXd::Zero(na, na);
   Ac.topLeftCorner(n, n) = r.A;
   Ac.topRightCorner(n, kNumGust) = r.G;
-  Ac.bottomRightCorner(kNumGust, kNumGust) = -Eigen::MatrixXd::Identity(kNumGust, kNumGust) / tau;
+  for (Eigen::Index g = 0; g < kNumGust; ++g) Ac(n + g, n + g) = -1.0 / (g < kNumGustVelocities ? tau : tau_rate);
   Bc.topRows(n) = r.B;
-  Cc << r.C, -r.C.middleCols(kLinU, kNumGust);
-  Qc.bottomRightCorner(kNumGust, kNumGust) =
-      Eigen::MatrixXd::Identity(kNumGust, kNumGust) * 2 * params.turbulence_std_mps *
-      params.turbulence_std_mps / tau;
+  Cc << r.C, -r.C.middleCols(kLinU, kNumGustVelocities), Eigen::MatrixXd::Zero(p, kNumGust - kNumGustVelocities);
+  for (Eigen::Index g = 0; g < kNumGust; ++g) {
+    const bool velocity = g < kNumGustVelocities;
+    const double sigma = velocity ? params.turbulence_std_mps : params.turbulence_rate_std_radps;
+    Qc(n + g, n + g) = 2 * sigma * sigma / (velocity ? tau : tau_rate);
+  }
 
   NominalModel nominal;
   const DiscreteSystem d = discretize_zoh(Ac, Bc, params.sample_time_s);

@@ -54,24 +54,41 @@ const FdiConfig& fdi_config() {
       app::load_config<FdiConfig>(std::string(B747SIM_SOURCE_DIR) + "/config/fdi.yaml");
   return c;
 }
-const B747ModelParams& model_params() { return fdi_config().models; }
+// The classifier's model of the harness's own turbulence (kTruthGust*, below): translational
+// gusts only. config/fdi.yaml models the nonlinear flight's Dryden field instead (rotary gusts,
+// a shorter correlation time); the flights of tests/python/test_fdi_flights.py test that one.
+const B747ModelParams& model_params();
 const ClassifierParams& classifier_params() { return fdi_config().classifier; }
 
 // Truth: the full linearisation (rigid + 30 servos) with three Gauss–Markov gust states, exact
-// ZOH at 10 Hz; servo states of faulted surfaces are overwritten after each step.
+// ZOH at 10 Hz; servo states of faulted surfaces are overwritten after each step. Its gusts are
+// its own (light turbulence, 0.5 m/s with a 2 s correlation), not the classifier's model of them
+// (config/fdi.yaml, tuned on the nonlinear flight).
+constexpr double kTruthGustStd_mps = 0.5;
+constexpr double kTruthGustCorrelation_s = 2.0;
+
+const B747ModelParams& model_params() {
+  static const B747ModelParams p = [] {
+    B747ModelParams m = fdi_config().models;
+    m.turbulence_std_mps = kTruthGustStd_mps;
+    m.turbulence_correlation_time_s = kTruthGustCorrelation_s;
+    m.turbulence_rate_std_radps = 0;
+    return m;
+  }();
+  return p;
+}
 class Linear747 {
  public:
   explicit Linear747(std::uint64_t seed) : engine_(seed) {
     const aircraft::LinearModel lin =
         aircraft::linearize(model(), aircraft::make_data(model()), paper_trim().x, paper_trim().u);
-    const B747ModelParams p = model_params();
     const Eigen::Index n = lin.A.rows(), na = n + 3;
     Eigen::MatrixXd Ac = Eigen::MatrixXd::Zero(na, na), Bc = Eigen::MatrixXd::Zero(na, lin.B.cols());
     Ac.topLeftCorner(n, n) = lin.A;
     Ac.topRightCorner(n, 3) = -lin.A.middleCols(0, 3);
     Ac.block(11, n, 1, 3).setZero();  // h_m: kinematic
     Ac.block(9, n, 2, 3).setZero();   // horizontal position: kinematic
-    const double tau = p.turbulence_correlation_time_s;
+    const double tau = kTruthGustCorrelation_s;
     Ac.bottomRightCorner(3, 3) = -Eigen::Matrix3d::Identity() / tau;
     Bc.topRows(n) = lin.B;
     const DiscreteSystem d = discretize_zoh(Ac, Bc, kDt);
@@ -80,7 +97,7 @@ class Linear747 {
     C_.resize(lin.C.rows(), na);
     C_ << lin.C, -lin.C.middleCols(0, 3);
     gust_decay_ = std::exp(-kDt / tau);
-    gust_drive_ = p.turbulence_std_mps * std::sqrt(1 - gust_decay_ * gust_decay_);
+    gust_drive_ = kTruthGustStd_mps * std::sqrt(1 - gust_decay_ * gust_decay_);
     x_ = Eigen::VectorXd::Zero(na);
     const aircraft::Outputs y0 = aircraft::true_outputs(
         aircraft::observe(model(), aircraft::make_data(model()), paper_trim().x.data()));
@@ -248,8 +265,8 @@ TEST(B747Models, SetHasTheFourModelsAndTheirParameters) {
   ASSERT_EQ(set.models.size(), 4u);
   EXPECT_EQ(set.fault_labels(), (std::vector<std::string>{"elevator_lock", "stabilizer_runaway",
                                                            "aileron_lock"}));
-  // 10 rigid + 4 engines + 3 gust states, + 1 + 2 + 1 fault states.
-  EXPECT_EQ(set.num_states(), 21);
+  // 10 rigid + 4 engines + 6 gust states (u v w, p q r), + 1 + 2 + 1 fault states.
+  EXPECT_EQ(set.num_states(), 24);
   EXPECT_EQ(set.num_inputs(), 30);
   EXPECT_EQ(set.num_outputs(), 7);
   EXPECT_NEAR(set.y_op[3], 92.6, 1e-9);

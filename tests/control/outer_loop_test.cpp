@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace b747::control {
 namespace {
 
@@ -28,6 +30,19 @@ TEST(OuterLoop, LimitsBoundFlightPathAndBankAndTheAlphaTermRidesOnTop) {
   c = loop.step(0.1, 100.0, 100.0, 2.0, 2.0, 0.08, 92.6);
   EXPECT_GT(c.theta_ref_rad, 0.08 - 0.1);
   EXPECT_LT(c.phi_ref_rad, 0.44);
+}
+
+TEST(OuterLoop, AlphaLowPassFollowsAStepExponentiallyFromTheFirstSample) {
+  OuterLoopParams p = params();
+  p.kp_theta = p.ki_theta = p.kd_theta = 0.0;
+  p.alpha_filter_s = 2.0;
+  OuterLoop loop(p);
+  EXPECT_DOUBLE_EQ(loop.step(0.1, 980.0, 980.0, 0.0, 0.0, 0.05, 92.6).theta_ref_rad, 0.05);
+  double theta_ref = 0;
+  for (int k = 1; k <= 20; ++k) theta_ref = loop.step(0.1, 980.0, 980.0, 0.0, 0.0, 0.08, 92.6).theta_ref_rad;
+  EXPECT_NEAR(theta_ref, 0.08 - 0.03 * std::exp(-2.0 / 2.0), 1e-12);  // 2 s = one time constant
+  loop.reset();
+  EXPECT_DOUBLE_EQ(loop.step(0.1, 980.0, 980.0, 0.0, 0.0, 0.02, 92.6).theta_ref_rad, 0.02);
 }
 
 }  // namespace

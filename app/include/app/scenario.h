@@ -3,6 +3,7 @@
 // faults are timed events; turbulence, wind, sensors, integrator and log have their own blocks.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "app/references.h"
 #include "app/spc_flight.h"
 #include "control/baseline_autopilot.h"
+#include "fdi/fdi_config.h"
 
 namespace b747::app {
 
@@ -72,6 +74,7 @@ struct Scenario {
   Included<aircraft::AircraftParams> aircraft;
   aircraft::TrimSpec initial;
   ControllerChoice controller;
+  std::optional<Included<fdi::FdiConfig>> classifier;  // none: no classifier, no reconfiguration
   std::vector<ReferenceEvent> references;
   std::vector<FaultEvent> faults;
   aircraft::TurbulenceParams turbulence;
@@ -88,6 +91,7 @@ struct Scenario {
     v.field("aircraft", aircraft);
     v.field("initial", initial);
     v.field("controller", controller);
+    v.optional("classifier", classifier);
     v.optional("references", references);
     v.optional("faults", faults);
     v.field("turbulence", turbulence);
@@ -101,6 +105,8 @@ struct Scenario {
       if (e.t_s > duration_s) c.fail("references", "an event lies after duration_s");
     for (const FaultEvent& f : faults)
       if (f.t_s > duration_s) c.fail("faults", "a fault starts after duration_s");
+    if (classifier && std::abs((*classifier)->classifier.sample_time_s - kTick_s * kTicksPerControlStep) > 1e-12)
+      c.fail("classifier", "its sample_time_s differs from the 0.1 s control step");
   }
 };
 

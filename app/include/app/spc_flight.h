@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/allocation.h"
+#include "app/fault_monitor.h"
 #include "app/flight.h"
 #include "app/identification.h"
 #include "app/run_log.h"
@@ -32,37 +33,74 @@ struct SpcModeParams {
   }
 };
 
+// What changes on a declaration besides the input set (paper Sec. V.B: after the elevator
+// lock the airspeed reference is raised so the stabilizer has authority).
+struct ReconfigurationParams {
+  double elevator_lock_airspeed_increase_mps = 0.0;
+  double airspeed_reference_rate_mps2 = 0.0;  // the raise is a ramp, not a step
+
+  template <class V> void visit(V& v) {
+    v.field("elevator_lock_airspeed_increase_mps", elevator_lock_airspeed_increase_mps, 0.0, 40.0);
+    v.field("airspeed_reference_rate_mps2", airspeed_reference_rate_mps2, 0.01, 5.0);
+  }
+};
+
 struct SpcFlightParams {
   control::OuterLoopParams outer;
   ExcitationParams excitation;
   double identification_s = 0.0;  // j / 10 Hz: the paper's 100 s
-  SpcModeParams nominal;
+  SpcModeParams nominal;          // Table 1 column by column
+  SpcModeParams elevator_lock;
+  SpcModeParams unanticipated;    // also flies anticipated faults without a set of their own
+  ReconfigurationParams reconfiguration;
 
   template <class V> void visit(V& v) {
     v.field("outer", outer);
     v.field("excitation", excitation);
     v.field("identification_s", identification_s, 1.0, 1000.0);
     v.field("nominal", nominal);
+    v.field("elevator_lock", elevator_lock);
+    v.field("unanticipated", unanticipated);
+    v.field("reconfiguration", reconfiguration);
   }
 };
 
+// The input set that flies a classified mode: the elevator lock has its own (Table 1), every
+// other declaration (unanticipated, or an anticipated fault without a set of its own) the
+// unanticipated one.
+InputSetKind input_set_for(fdi::FaultMode mode, const std::string& fault_label);
+
 class SpcFlight : public FlightController {
  public:
-  // Flies the identification flight(s) at construction. `log` may be null.
+  // Flies the nominal mode's identification flight at construction; a reconfiguration flies
+  // that of its mode when it happens. `monitor` (may be null: no reconfiguration) must have
+  // stepped before each step() of this controller; `log` may be null.
   SpcFlight(const SpcFlightParams& params, const FlightSetup& setup, const aircraft::TrimResult& trim,
-            RunLog* log);
+            const FaultMonitor* monitor, RunLog* log);
   ~SpcFlight() override;
 
   void step(double t_s, const aircraft::Outputs& measured, const Setpoints& references,
             aircraft::Commands& commands) override;
 
+  InputSetKind active_set() const;
+
  private:
   struct Mode;
   struct Channels;
+  struct History;
+  void reconfigure(double t_s, InputSetKind kind);
   SpcFlightParams params_;
+  FlightSetup setup_;
+  aircraft::TrimResult trim_;
+  aircraft::Outputs y_trim_;
+  const FaultMonitor* monitor_;
+  RunLog* log_;
   control::OuterLoop outer_;
   std::unique_ptr<Mode> active_;
+  std::unique_ptr<History> history_;
   std::unique_ptr<Channels> channels_;
+  fdi::FaultMode handled_{};
+  double airspeed_offset_mps_ = 0.0, airspeed_offset_target_mps_ = 0.0;
   Eigen::VectorXd y_, r_;
 };
 

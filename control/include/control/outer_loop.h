@@ -2,7 +2,10 @@
 // heading error → roll-angle reference; the airspeed reference passes through. Errors are
 // measured − reference, as the paper writes them, so the proportional gains are negative.
 // Each PID has its own output limit and anti-windup (control/pid.h); the α term of eq. 1 is
-// added after the limit, so the limit bounds the commanded flight-path angle.
+// added after the limit, so the limit bounds the commanded flight-path angle. That α may be
+// low-passed (alpha_filter_s): a gust moves the measured α at once, and an unfiltered α makes
+// the pitch reference follow every gust and the short-period motion the inner loop itself
+// causes.
 #pragma once
 
 #include "control/pid.h"
@@ -14,6 +17,7 @@ struct OuterLoopParams {
   double gamma_min_rad = 0.0, gamma_max_rad = 0.0;        // limit of the PID part of eq. 1
   double kp_phi = 0.0, ki_phi = 0.0, kd_phi = 0.0;        // rad per rad, per rad·s, per rad/s
   double phi_max_rad = 0.0;                               // bank limit, symmetric
+  double alpha_filter_s = 0.0;  // optional; time constant of the α low-pass, 0 = none (the paper)
 
   template <class V> void visit(V& v) {
     v.field("kp_theta", kp_theta, -1.0, 0.0);
@@ -25,6 +29,7 @@ struct OuterLoopParams {
     v.field("ki_phi", ki_phi, -10.0, 0.0);
     v.field("kd_phi", kd_phi, -100.0, 0.0);
     v.field("phi_max_rad", phi_max_rad, 0.0, 1.0);
+    v.optional("alpha_filter_s", alpha_filter_s, 0.0, 60.0);
   }
 };
 
@@ -45,6 +50,9 @@ class OuterLoop {
  private:
   Pid altitude_;
   Pid heading_;
+  double alpha_filter_s_;
+  double alpha_filtered_rad_ = 0.0;
+  bool started_ = false;
 };
 
 }  // namespace b747::control

@@ -28,6 +28,9 @@ struct B747ModelParams {
   // Turbulence as white noise through the air-relative velocity, density 2 σ² τ per axis.
   double turbulence_std_mps = 0;
   double turbulence_correlation_time_s = 0;
+  // Rotary gusts (p, q, r) the same way, acting on the aerodynamic damping moments.
+  double turbulence_rate_std_radps = 0;
+  double turbulence_rate_correlation_time_s = 0;
   // Multiplies the Table 2 sensor noise (1 = the paper's sensors).
   double sensor_noise_scale = 0;
   // Added to the sensor noise, SI, in Output order: what the linear model cannot explain of the
@@ -42,6 +45,8 @@ struct B747ModelParams {
     v.field("held_controls", held_controls);
     v.field("turbulence_std_mps", turbulence_std_mps, 0.0, 20.0);
     v.field("turbulence_correlation_time_s", turbulence_correlation_time_s, 1e-3, 100.0);
+    v.field("turbulence_rate_std_radps", turbulence_rate_std_radps, 0.0, 1.0);
+    v.field("turbulence_rate_correlation_time_s", turbulence_rate_correlation_time_s, 1e-3, 100.0);
     v.field("sensor_noise_scale", sensor_noise_scale, 1e-6, 1e6);
     v.field("output_model_error_std", output_model_error_std);
     v.field("faults", faults);
@@ -53,7 +58,7 @@ struct B747ModelParams {
 // fast servos eliminated by singular perturbation.
 struct ReducedModel {
   Eigen::MatrixXd A, B, C;  // continuous, deviations; B over all 30 commands
-  Eigen::MatrixXd G;        // turbulence input: d(state)/dt per m/s of gust (u, v, w)
+  Eigen::MatrixXd G;        // turbulence input: d(state)/dt per m/s of gust (u, v, w), per rad/s (p, q, r)
   std::vector<std::string> state_names;
 };
 ReducedModel reduce(const aircraft::Model& model, const aircraft::LinearModel& lin,

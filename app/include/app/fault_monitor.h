@@ -1,0 +1,79 @@
+// The multiple-model classifier (fdi/, paper Sec. II.B) in the flight: built from the plant's
+// trim and linearisation, stepped at 10 Hz on the Table 2 sensor outputs and the 30 commands
+// held over the last interval, logged under /fdi. It runs before the controller in the same
+// control tick (sensors → classifier → outer loop → inner loop), so the SPC reconfigures on the
+// declaration of this tick. Any controller may fly under it; only the SPC acts on its mode.
+//
+// Scheduling: while nothing is declared, when the averaged bank, airspeed or altitude has moved
+// a step (FdiConfig::scheduling) from the condition the set was built at, the aircraft is
+// re-trimmed there (a steady coordinated turn at that bank and flight path; the stabilizer held where it is
+// commanded, the elevators trimming) and the set rebuilt, so the bank is linearised about, not
+// in, the deviations. The classifier then restarts its windows. A steady turn's heading drifts
+// at the turn rate: that drift is taken out of the measured heading.
+#pragma once
+
+#include <memory>
+
+#include "aircraft/model.h"
+#include "aircraft/outputs.h"
+#include "aircraft/plant.h"
+#include "aircraft/trim.h"
+#include "app/flight_controller.h"
+#include "app/run_log.h"
+#include "fdi/classifier.h"
+#include "fdi/fdi_config.h"
+
+namespace b747::app {
+
+class FaultMonitor {
+ public:
+  // `initial` is the run's trim specification (flaps, gear); `log` may be null.
+  FaultMonitor(const fdi::FdiConfig& config, const aircraft::Model& model, const aircraft::TrimSpec& initial,
+               const aircraft::TrimResult& trim, RunLog* log);
+  ~FaultMonitor();
+
+  void step(double t_s, const aircraft::Outputs& measured, const aircraft::Commands& held);
+
+  fdi::FaultMode mode() const { return classifier_->mode(); }
+  double mode_time_s() const { return classifier_->mode_time_s(); }
+  // The label of an anticipated mode (k > 0), as the model set names it.
+  const std::string& fault_label(fdi::FaultMode mode) const;
+  const fdi::Classifier& classifier() const { return *classifier_; }
+  int rebuilds() const { return rebuilds_; }
+
+ private:
+  struct Channels;
+  struct OperatingPoint {
+    double t_s = 0, bank_rad = 0, V_tas_mps = 0, h_m = 0, turn_rate_radps = 0, climb_rate_mps = 0;
+  };
+  void reschedule(double t_s, const aircraft::Outputs& measured, const aircraft::Commands& held);
+  fdi::FdiConfig config_;
+  const aircraft::Model& model_;
+  aircraft::TrimSpec initial_;
+  std::unique_ptr<fdi::Classifier> classifier_;
+  OperatingPoint op_;
+  double bank_avg_rad_ = 0, V_avg_mps_ = 0, h_avg_m_ = 0, sin_gamma_avg_ = 0;
+  int rebuilds_ = 0;
+  Eigen::VectorXd y_, u_;
+  fdi::FaultMode logged_mode_{};
+  RunLog* log_;
+  std::unique_ptr<Channels> channels_;
+};
+
+// Runs the monitor, then the controller it wraps (none: open loop).
+class MonitoredController : public FlightController {
+ public:
+  MonitoredController(FaultMonitor& monitor, FlightController* controller)
+      : monitor_(monitor), controller_(controller) {}
+  void step(double t_s, const aircraft::Outputs& measured, const Setpoints& references,
+            aircraft::Commands& commands) override {
+    monitor_.step(t_s, measured, commands);
+    if (controller_) controller_->step(t_s, measured, references, commands);
+  }
+
+ private:
+  FaultMonitor& monitor_;
+  FlightController* controller_;
+};
+
+}  // namespace b747::app

@@ -1,0 +1,84 @@
+"""The classifier in the nonlinear flight (app/include/app/fault_monitor.h), flown under the
+baseline autopilot so the result does not depend on the SPC's tuning: no declaration over the
+whole paper trajectory (heading change, descent) in light turbulence; the paper's elevator lock
+classified as the elevator fault by T = 28 s; the rudder runaway declared unanticipated by
+T = 23.2 s (the paper's times, Sec. V). Fixed seeds; the many-seed figures are in docs/fdi.md."""
+import os
+import pathlib
+import subprocess
+import tempfile
+import unittest
+
+import h5py
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def text(value):
+    return value.decode() if isinstance(value, bytes) else value
+
+
+def fly(tmp, scenario, *args):
+    log = pathlib.Path(tmp) / (scenario + ".h5")
+    out = subprocess.run([os.environ["B747SIM"], str(ROOT / "scenarios" / (scenario + ".yaml")),
+                          "--set", "controller.kind=baseline", "-o", str(log), "-q", *args],
+                         capture_output=True, text=True, cwd=ROOT, timeout=300)
+    return out, log
+
+
+def declarations(log):
+    """(first declared label and time, or None), the labels, the SPC input set if any."""
+    with h5py.File(log, "r") as f:
+        mode = f["fdi/mode"][:]
+        t = f["fdi/time_s"][:]
+        labels = [text(l) for l in f["fdi/mode"].attrs["labels"]]
+        events = [(float(a), text(b), text(c)) for a, b, c in
+                  zip(f["events/time_s"][:], f["events/kind"][:], f["events/text"][:])]
+    hits = np.nonzero(mode)[0]
+    if not len(hits):
+        return None, events
+    k = hits[0]
+    return ("unanticipated" if mode[k] < 0 else labels[mode[k]], float(t[k])), events
+
+
+class ClassifierInFlight(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_nominal_paper_trajectory_has_no_declaration(self):
+        for seed in ("1", "2"):
+            out, log = fly(self.tmp.name, "nominal", "--seed", seed)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            first, events = declarations(log)
+            self.assertIsNone(first, f"seed {seed}: {first}")
+            # the turn and the descent were linearised about, not in, the deviations
+            with h5py.File(log, "r") as f:
+                banks = np.unique(f["fdi/operating_point/bank_deg"][:])
+                heights = np.unique(f["fdi/operating_point/h_m"][:])
+            self.assertGreater(banks.max(), 15.0)
+            self.assertLess(heights.min(), 500.0)  # rebuilt in the descent, 200 m steps
+
+    def test_elevator_lock_is_classified_as_the_elevator_fault_by_28_s(self):
+        out, log = fly(self.tmp.name, "elevator_lock", "--set", "duration_s=40", "--set", "references=[]")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        (label, t), events = declarations(log)
+        self.assertEqual(label, "elevator_lock")
+        self.assertGreater(t, 18.0)
+        self.assertLessEqual(t, 28.0)
+        self.assertIn((round(t, 6), "fdi", "declared elevator_lock"), [(round(a, 6), b, c) for a, b, c in events])
+
+    def test_rudder_runaway_is_declared_unanticipated_by_23_2_s(self):
+        out, log = fly(self.tmp.name, "rudder_runaway", "--set", "duration_s=40", "--set", "references=[]")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        (label, t), _ = declarations(log)
+        self.assertEqual(label, "unanticipated")
+        self.assertGreater(t, 18.0)
+        self.assertLessEqual(t, 23.2)
+
+
+if __name__ == "__main__":
+    unittest.main()
