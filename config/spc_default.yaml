@@ -5,7 +5,7 @@ outer:
   kp_theta: -0.002       # rad/m: 10 m error -> 0.011 rad (0.6 deg) of flight path
   ki_theta: -0.00005     # rad/(m s)
   kd_theta: -0.004       # rad/(m/s): damps the altitude response against the phugoid
-  gamma_min_rad: -0.09   # -5 deg flight path: the descent to 100 m takes ~110 s
+  gamma_min_rad: -0.12   # -6.9 deg flight path: the descent to 100 m takes ~90 s
   gamma_max_rad: 0.09
   kp_phi: -1.0           # rad/rad: 25 deg bank for a 25 deg heading error
   ki_phi: -0.005
@@ -23,9 +23,11 @@ nominal:                   # Table 1: aileron, elevator, rudder, engine
     forgetting: 0.999
     prior_floor: 0.1
     growth_guard: true
-    output_weight: [1.0e4, 3.0e3, 0, 10.0, 0, 3.0e4, 0]  # phi, theta, psi, V, alpha, beta, h (1/unit^2)
+    # 1 deg of theta costs as much as 1.8 m/s of V: with V at 10 the plan flew the airspeed on
+    # the elevator and let theta sit 5 deg off its reference (docs/closed-loop.md)
+    output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0]  # phi, theta, psi, V, alpha, beta, h (1/unit^2)
     input_weight: [1.0, 1.0, 1.0, 1.0]                   # aileron, elevator, rudder (1/rad^2), engine (1/EPR^2)
-    input_rate_weight: [1.0e3, 1.0e3, 1.0e3, 1.0e3]
+    input_rate_weight: [1.0e4, 3.0e3, 1.0e4, 1.0e3]      # per (unit/step)^2: aileron and rudder chattered at 1e3
   excitation_amplitude: [0.035, 0.017, 0.035, 0.03]     # 2 deg, 1 deg, 2 deg, 0.03 EPR
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
   # soft bounds (exact penalty, paper eq. 26): keep the plan away from stall and extreme
@@ -40,9 +42,9 @@ elevator_lock:             # Table 1: aileron, stabilizer, rudder, engine
     forgetting: 0.999
     prior_floor: 0.1
     growth_guard: true
-    output_weight: [1.0e4, 3.0e3, 0, 10.0, 0, 3.0e4, 0]
+    output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0]
     input_weight: [1.0, 1.0, 1.0, 1.0]                   # aileron, stabilizer, rudder (1/rad^2), engine
-    input_rate_weight: [1.0e3, 1.0e3, 1.0e3, 1.0e3]
+    input_rate_weight: [1.0e4, 3.0e3, 1.0e4, 1.0e3]
   excitation_amplitude: [0.035, 0.009, 0.035, 0.03]     # stabilizer 0.5 deg: its 0.5 deg/s rate limit
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
   output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]
@@ -55,9 +57,9 @@ unanticipated:             # Table 1: aileron, spoiler, elevator, stabilizer, ru
     forgetting: 0.999
     prior_floor: 0.1
     growth_guard: true
-    output_weight: [1.0e4, 3.0e3, 0, 10.0, 0, 3.0e4, 0]
-    input_weight: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
-    input_rate_weight: [1.0e3, 1.0e3, 1.0e3, 1.0e3, 1.0e3, 1.0e3, 1.0e3]
+    output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0]
+    input_weight: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]     # aileron, spoiler, elevator, stabilizer, rudder, engines
+    input_rate_weight: [1.0e4, 1.0e4, 3.0e3, 3.0e3, 1.0e4, 1.0e3, 1.0e3]
   excitation_amplitude: [0.035, 0.035, 0.017, 0.009, 0.035, 0.03, 0.03]
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
   output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]

@@ -100,6 +100,11 @@ void FaultMonitor::reschedule(double t_s, const aircraft::Outputs& measured, con
   spec.turn_rate_deg_s = kGravity_mps2 * std::tan(bank_avg_rad_) / V_avg_mps_ * kDeg;
   spec.pitch_surface = aircraft::PitchTrimSurface::elevator;
   spec.stabilizer_deg = held[aircraft::Control::stabilizer] * kDeg;
+  if (latched_.anticipated() && fault_label(latched_) == "elevator_lock") {
+    // the elevators stay where the lock holds them; the stabilizer trims
+    spec.pitch_surface = aircraft::PitchTrimSurface::stabilizer;
+    spec.elevator_deg = elevator_lock_rad_ * kDeg;
+  }
   // a steep descent may need less than idle thrust: then the set is linearised level and the
   // descent is a deviation from it
   for (const double gamma_deg : {spec.flight_path_deg, 0.0}) {
@@ -121,6 +126,30 @@ void FaultMonitor::reschedule(double t_s, const aircraft::Outputs& measured, con
   op_.h_m = h_avg_m_;
 }
 
+Eigen::Index FaultMonitor::explaining_model() const {
+  return latched_.anticipated() ? static_cast<Eigen::Index>(latched_.value) : 0;
+}
+
+void FaultMonitor::latch(double t_s) {
+  const fdi::FaultMode now = classifier_->mode();
+  // a declaration holds across rebuilds; only an unanticipated one can follow an anticipated
+  if (now.nominal() || now == latched_ || (latched_.anticipated() && !now.unanticipated())) {
+    if (latched_.anticipated() && now == latched_) elevator_lock_rad_ = lock_estimate();
+    return;
+  }
+  latched_ = now;
+  latched_time_s_ = t_s;
+  if (now.anticipated()) elevator_lock_rad_ = lock_estimate();
+  if (log_) log_->event(t_s, "fdi", "declared " + fdi::describe(latched_, classifier_->fault_labels()));
+}
+
+double FaultMonitor::lock_estimate() const {
+  const std::vector<std::string>& labels = classifier_->parameter_labels();
+  for (std::size_t k = 0; k < labels.size(); ++k)
+    if (labels[k] == "elevator_lock.position") return classifier_->parameters()[static_cast<Eigen::Index>(k)];
+  return 0.0;
+}
+
 void FaultMonitor::step(double t_s, const aircraft::Outputs& measured, const aircraft::Commands& held) {
   using aircraft::Output;
   const fdi::SchedulingParams& s = config_.scheduling;
@@ -129,7 +158,11 @@ void FaultMonitor::step(double t_s, const aircraft::Outputs& measured, const air
   V_avg_mps_ += a * (measured[Output::V_tas] - V_avg_mps_);
   h_avg_m_ += a * (measured[Output::h] - h_avg_m_);
   sin_gamma_avg_ += a * (sin_flight_path(measured) - sin_gamma_avg_);
-  if (classifier_->mode().nominal() &&
+  // Re-linearise only while the models still explain the data: a rebuild restarts the windows,
+  // and a fault's departure from the condition must be declared, not linearised about.
+  const bool consistent = classifier_->nis_window_full() &&
+                          classifier_->nis_window()[explaining_model()] <= classifier_->nis_threshold();
+  if (!latched_.unanticipated() && consistent &&
       (std::abs(bank_avg_rad_ - op_.bank_rad) > s.bank_step_rad ||
        std::abs(V_avg_mps_ - op_.V_tas_mps) > s.airspeed_step_mps || std::abs(h_avg_m_ - op_.h_m) > s.altitude_step_m))
     reschedule(t_s, measured, held);
@@ -141,14 +174,11 @@ void FaultMonitor::step(double t_s, const aircraft::Outputs& measured, const air
   y_[static_cast<Eigen::Index>(aircraft::index(Output::h))] -= op_.climb_rate_mps * (t_s - op_.t_s);
   for (std::size_t i = 0; i < aircraft::kNumControls; ++i) u_[static_cast<Eigen::Index>(i)] = held.values[i];
   classifier_->step(t_s, y_, u_);
+  latch(t_s);
   if (!log_) return;
-  if (!(classifier_->mode() == logged_mode_)) {
-    logged_mode_ = classifier_->mode();
-    log_->event(t_s, "fdi", "declared " + fdi::describe(logged_mode_, classifier_->fault_labels()));
-  }
   Channels& ch = *channels_;
   ch.g.begin_sample(t_s);
-  ch.g.set(ch.mode, classifier_->mode().value);
+  ch.g.set(ch.mode, latched_.value);
   for (std::size_t k = 0; k < ch.weights.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
     ch.g.set(ch.weights[k], classifier_->weights()[i]);

@@ -4,14 +4,18 @@
 // control tick (sensors → classifier → outer loop → inner loop), so the SPC reconfigures on the
 // declaration of this tick. Any controller may fly under it; only the SPC acts on its mode.
 //
-// Scheduling: while nothing is declared, when the averaged bank, airspeed or altitude has moved
+// Scheduling: while the models explain the data (the nominal one, or the declared anticipated
+// fault's) and nothing unanticipated is declared, when the averaged bank, airspeed or altitude has moved
 // a step (FdiConfig::scheduling) from the condition the set was built at, the aircraft is
 // re-trimmed there (a steady coordinated turn at that bank and flight path; the stabilizer held where it is
 // commanded, the elevators trimming) and the set rebuilt, so the bank is linearised about, not
-// in, the deviations. The classifier then restarts its windows. A steady turn's heading drifts
-// at the turn rate: that drift is taken out of the measured heading.
+// in, the deviations. The classifier then restarts its windows; a declaration stays latched
+// here (after an elevator lock the re-trim holds the elevators at the estimated lock angle and
+// trims the stabilizer). A steady turn's heading drifts at the turn rate, a steady descent's
+// altitude at its rate: those drifts are taken out of the measurements.
 #pragma once
 
+#include <limits>
 #include <memory>
 
 #include "aircraft/model.h"
@@ -34,8 +38,9 @@ class FaultMonitor {
 
   void step(double t_s, const aircraft::Outputs& measured, const aircraft::Commands& held);
 
-  fdi::FaultMode mode() const { return classifier_->mode(); }
-  double mode_time_s() const { return classifier_->mode_time_s(); }
+  // The latched declaration: it holds across rebuilds of the model set.
+  fdi::FaultMode mode() const { return latched_; }
+  double mode_time_s() const { return latched_time_s_; }
   // The label of an anticipated mode (k > 0), as the model set names it.
   const std::string& fault_label(fdi::FaultMode mode) const;
   const fdi::Classifier& classifier() const { return *classifier_; }
@@ -47,6 +52,9 @@ class FaultMonitor {
     double t_s = 0, bank_rad = 0, V_tas_mps = 0, h_m = 0, turn_rate_radps = 0, climb_rate_mps = 0;
   };
   void reschedule(double t_s, const aircraft::Outputs& measured, const aircraft::Commands& held);
+  void latch(double t_s);
+  Eigen::Index explaining_model() const;
+  double lock_estimate() const;
   fdi::FdiConfig config_;
   const aircraft::Model& model_;
   aircraft::TrimSpec initial_;
@@ -55,7 +63,9 @@ class FaultMonitor {
   double bank_avg_rad_ = 0, V_avg_mps_ = 0, h_avg_m_ = 0, sin_gamma_avg_ = 0;
   int rebuilds_ = 0;
   Eigen::VectorXd y_, u_;
-  fdi::FaultMode logged_mode_{};
+  fdi::FaultMode latched_{};
+  double latched_time_s_ = std::numeric_limits<double>::quiet_NaN();
+  double elevator_lock_rad_ = 0;  // the lock angle the elevator-lock model estimates
   RunLog* log_;
   std::unique_ptr<Channels> channels_;
 };
