@@ -301,6 +301,25 @@ class Figures:
         ax.set_ylabel(text if not names else "")
 
 
+def output_directory(parser, logs, output):
+    """The output directory, created, once every input log exists (a missing one is a usage
+    error: exit 2)."""
+    for path in logs:
+        if not pathlib.Path(path).is_file():
+            parser.error(f"no such log: {path}")
+    out = pathlib.Path(output)
+    out.mkdir(parents=True, exist_ok=True)
+    return out
+
+
+def has_plant_samples(log, tool):
+    """False, with a message on stderr, for a log with nothing to draw."""
+    if log.has("plant/time_s") and log["plant/time_s"].size >= 2:
+        return True
+    print(f"{tool}: {log.path} has no /plant samples to draw", file=sys.stderr)
+    return False
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("log", help="b747sim HDF5 log")
@@ -309,14 +328,9 @@ def main(argv=None):
     parser.add_argument("--format", default="png", choices=["png", "pdf", "svg"], help="default: png")
     parser.add_argument("--dpi", type=int, default=110, help="raster resolution (default 110)")
     args = parser.parse_args(argv)
-    for path in [args.log] + ([args.baseline] if args.baseline else []):
-        if not pathlib.Path(path).is_file():
-            parser.error(f"no such log: {path}")
-    out = pathlib.Path(args.output)
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_directory(parser, [args.log] + ([args.baseline] if args.baseline else []), args.output)
     with RunLog(args.log) as log:
-        if not log.has("plant/time_s") or log["plant/time_s"].size < 2:
-            print(f"plot_run: {args.log} has no /plant samples to draw", file=sys.stderr)
+        if not has_plant_samples(log, "plot_run"):
             return 1
         baseline = RunLog(args.baseline) if args.baseline else None
         try:

@@ -10,6 +10,7 @@
 
 #include "app/version.h"
 #include "h5_attributes.h"
+#include "h5_file.h"
 #include "h5_handle.h"
 
 namespace b747::app {
@@ -56,17 +57,6 @@ std::vector<double> linear_state(const aircraft::State& x) {
                         e.psi_rad, x[kXNorth], x[kYEast], -x[kZDown]};
   for (Control c : all_controls()) z.push_back(x[servo_state(c)]);
   return z;
-}
-
-h5::File create_file(const std::string& path) {
-  // Errors become exceptions with context; HDF5's own stack printout would only be noise.
-  h5::check(H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), "disable error printing", path);
-  h5::PropertyList create(H5Pcreate(H5P_FILE_CREATE), "file property list", path);
-  h5::check(H5Pset_attr_creation_order(create.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
-            "attribute creation order", path);
-  // Without modification times, the same linearisation writes the same bytes.
-  h5::check(H5Pset_obj_track_times(create.get(), 0), "disable time tracking", path);
-  return h5::File(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, create.get(), H5P_DEFAULT), "file create", path);
 }
 
 h5::PropertyList untimed(hid_t class_id, const std::string& path) {
@@ -148,7 +138,7 @@ void write_modes(hid_t file, const ModeTable& m) {
 
 void write_linearization(const std::string& path, const Linearization& r) {
   const aircraft::LinearModel& lin = r.lin;
-  h5::File file = create_file(path);
+  h5::File file = h5::create_reproducible_file(path);
   const hid_t root = file.get();
   h5::write_attribute(root, "/", "version", version());
   h5::write_attribute(root, "/", "git_commit", git_commit());

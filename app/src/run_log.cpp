@@ -4,6 +4,7 @@
 
 #include "app/version.h"
 #include "h5_attributes.h"
+#include "h5_file.h"
 #include "log_file.h"
 
 namespace b747::app {
@@ -11,20 +12,6 @@ namespace {
 
 constexpr std::int64_t kLogFormatVersion = 1;
 constexpr std::size_t kEventBlock = 256;
-
-h5::File create_file(const std::string& path) {
-  // Errors become exceptions with context; HDF5's own stack printout would only be noise.
-  h5::check(H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), "disable error printing", path);
-  // Root attributes are kept in creation order, so readers list `status` last.
-  h5::PropertyList create(H5Pcreate(H5P_FILE_CREATE), "file property list", path);
-  h5::check(H5Pset_attr_creation_order(create.get(),
-                                       H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
-            "attribute creation order", path);
-  // Without modification times, the same run writes the same bytes.
-  h5::check(H5Pset_obj_track_times(create.get(), 0), "disable time tracking", path);
-  return h5::File(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, create.get(), H5P_DEFAULT),
-                  "file create", path);
-}
 
 detail::EventDatasets create_events(hid_t file, int deflate_level) {
   const std::string path = "/events";
@@ -69,7 +56,7 @@ RunLog::RunLog(const std::filesystem::path& path, LogOptions options)
   if (options.deflate_level > 0 && !h5::deflate_available()) {
     throw LogError("this HDF5 library cannot write deflate+shuffle; use deflate_level 0");
   }
-  file_->file = create_file(file_->file_path);
+  file_->file = h5::create_reproducible_file(file_->file_path);
   const hid_t root = file_->file.get();
   h5::write_attribute(root, "/", "version", version());
   h5::write_attribute(root, "/", "git_commit", git_commit());

@@ -4,6 +4,7 @@
 
 #include "app/config_error.h"
 #include "campaign_fixture.h"
+#include "config_errors.h"
 
 namespace b747::app::test {
 namespace {
@@ -14,13 +15,7 @@ const std::string kHeader =
     "# b747sim campaign manifest, format 1\n# campaign: c\n# source: c.yaml\n";
 
 Strings manifest_errors(const std::string& text) {
-  try {
-    parse_manifest(text, "/m/manifest.txt");
-  } catch (const ConfigError& e) {
-    return e.errors();
-  }
-  ADD_FAILURE() << "accepted:\n" << text;
-  return {};
+  return config_errors([&] { parse_manifest(text, "/m/manifest.txt"); }, "accepted:\n" + text);
 }
 
 class CampaignManifest : public CampaignFiles {};

@@ -7,6 +7,7 @@
 #include "app/config_reader.h"
 #include "app/scenario.h"
 #include "campaign_fixture.h"
+#include "config_errors.h"
 
 namespace b747::app::test {
 namespace {
@@ -22,13 +23,7 @@ class CampaignValidate : public CampaignFiles {
   }
   Strings validation_errors() {
     const Manifest m = expand_campaign(path("c.yaml"));
-    try {
-      validate_runs(m);
-    } catch (const ConfigError& e) {
-      return e.errors();
-    }
-    ADD_FAILURE() << "every run accepted";
-    return {};
+    return config_errors([&] { validate_runs(m); }, "every run accepted");
   }
   std::string at(const std::string& rest) const { return path("c.yaml") + ':' + rest; }
 };

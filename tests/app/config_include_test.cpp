@@ -5,6 +5,7 @@
 
 #include "app/config_reader.h"
 #include "app/config_writer.h"
+#include "config_errors.h"
 #include "config_test_types.h"
 
 namespace b747::app::test {
@@ -30,13 +31,7 @@ class ConfigInclude : public ::testing::Test {
   std::string path(const std::string& relative) const { return (root_ / relative).string(); }
   std::vector<std::string> errors_of(const std::string& scenario,
                                      const std::vector<std::string>& overrides = {}) {
-    try {
-      load_config<IncludingScenario>(path(scenario), overrides);
-    } catch (const ConfigError& error) {
-      return error.errors();
-    }
-    ADD_FAILURE() << "no error";
-    return {};
+    return config_errors([&] { load_config<IncludingScenario>(path(scenario), overrides); });
   }
 
   fs::path root_;

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "app/config_reader.h"
+#include "config_errors.h"
 #include "config_test_types.h"
 
 namespace b747::app::test {
@@ -17,13 +18,7 @@ Scenario with_overrides(const std::vector<std::string>& assignments) {
 }
 
 std::vector<std::string> errors_of(const std::vector<std::string>& assignments) {
-  try {
-    with_overrides(assignments);
-  } catch (const ConfigError& error) {
-    return error.errors();
-  }
-  ADD_FAILURE() << "no error";
-  return {};
+  return config_errors([&] { with_overrides(assignments); });
 }
 
 TEST(ConfigOverride, ReplacesScalarsSequencesAndElements) {

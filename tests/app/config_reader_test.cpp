@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "config_errors.h"
 #include "config_test_types.h"
 
 namespace b747::app::test {
@@ -12,13 +13,7 @@ Scenario decode_text(std::string_view text) {
 }
 
 std::vector<std::string> errors_of(std::string_view text) {
-  try {
-    decode_text(text);
-  } catch (const ConfigError& error) {
-    return error.errors();
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return {};
+  return config_errors([&] { decode_text(text); }, "no error for:\n" + std::string(text));
 }
 
 std::string replace(std::string text, std::string_view from, std::string_view to) {

@@ -6,24 +6,19 @@ import os
 import pathlib
 import signal
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
 
 import h5py
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from b747sim_testing import PNG_MAGIC, ROOT, b747sim  # noqa: E402
+
 TOOL = ROOT / "tools" / "campaign"
 SMALL = ROOT / "scenarios" / "campaigns" / "small.yaml"
 NOMINAL = ROOT / "scenarios" / "nominal.yaml"
-PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
-
-
-def b747sim():
-    path = os.environ.get("B747SIM")
-    if not path:
-        raise AssertionError("B747SIM must name the b747sim executable (ctest sets it)")
-    return path
 
 
 def campaign(*args, env=None, timeout=120):

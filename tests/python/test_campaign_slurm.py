@@ -11,24 +11,20 @@ import pathlib
 import shutil
 import socket
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
 
 import h5py
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from b747sim_testing import ROOT, b747sim  # noqa: E402
+
 SMALL = ROOT / "scenarios" / "campaigns" / "small.yaml"
 DAEMONS = ("/usr/sbin/munged", "/usr/sbin/slurmctld", "/usr/sbin/slurmd")
 CLIENTS = ("munge", "unmunge", "sbatch", "squeue", "sinfo", "scancel")
 MUNGE_KEY = pathlib.Path("/etc/munge/munge.key")
-
-
-def b747sim():
-    path = os.environ.get("B747SIM")
-    if not path:
-        raise AssertionError("B747SIM must name the b747sim executable (ctest sets it)")
-    return path
 
 
 def free_port():

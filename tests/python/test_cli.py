@@ -1,26 +1,21 @@
 """The b747sim command line as a user and a campaign script meet it: exit codes, --set,
 --seed, check, the log it leaves, and SIGINT in the middle of a run."""
-import os
 import pathlib
 import signal
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
 
 import h5py
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from b747sim_testing import ROOT, b747sim  # noqa: E402
+
 SCENARIO = str(ROOT / "scenarios" / "nominal.yaml")
 # a short flight: the paper's reference events come later than this
 SHORT = ["--set", "references=[]"]
-
-
-def b747sim():
-    path = os.environ.get("B747SIM")
-    if not path:
-        raise AssertionError("B747SIM must name the b747sim executable (ctest sets it)")
-    return path
 
 
 def run(*args, **kwargs):

@@ -6,20 +6,17 @@ test runs itself, so it depends only on a built app_tests.
 import os
 import pathlib
 import subprocess
+import sys
 import tempfile
 import unittest
 
 import h5py
 import numpy as np
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from b747sim_testing import CONTROLS, binary_dir  # noqa: E402
+
 PLANT_SAMPLES = 1234
-CONTROLS = [
-    "right_inner_aileron", "left_inner_aileron", "right_outer_aileron", "left_outer_aileron",
-    *[f"spoiler_{i:02d}" for i in range(1, 13)],
-    "right_inner_elevator", "left_inner_elevator", "right_outer_elevator", "left_outer_elevator",
-    "stabilizer", "upper_rudder", "lower_rudder", "outer_flaps", "inner_flaps",
-    "engine_1", "engine_2", "engine_3", "engine_4", "landing_gear",
-]
 STATES = ["h_m", "V_tas_mps", "alpha_deg", "beta_deg", "phi_deg", "theta_deg", "psi_deg",
           "p_degps", "q_degps", "r_degps", "x_north_m", "y_east_m"]
 REFERENCES = ["h_ref_m", "psi_ref_deg", "phi_ref_deg", "theta_ref_deg", "V_tas_ref_mps",
@@ -34,10 +31,7 @@ def value_of(sample, channel):
 class LogRoundTrip(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        binary_dir = os.environ.get("B747SIM_BINARY_DIR")
-        if not binary_dir:
-            raise AssertionError("B747SIM_BINARY_DIR must point to the build directory")
-        tests = pathlib.Path(binary_dir) / "tests" / "app_tests"
+        tests = binary_dir() / "tests" / "app_tests"
         if not tests.exists():
             raise AssertionError(f"{tests} is missing: build the app_tests target first")
         cls.scratch = tempfile.TemporaryDirectory(prefix="b747sim-log-")

@@ -1,38 +1,24 @@
 """tools/plot_run.py on a real short flight and on a synthetic log that has the /control and
 /fdi groups the closed loop will write, so every panel kind is drawn now."""
-import os
 import pathlib
-import struct
 import subprocess
+import sys
 import tempfile
 import unittest
-import zlib
 
 import h5py
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from b747sim_testing import CONTROLS, PYTHON, ROOT, fly, png_header_and_distinct_rows  # noqa: E402
+
 PLOT = str(ROOT / "tools" / "plot_run.py")
-PYTHON = "/usr/bin/python3"
-CONTROLS = [
-    "right_inner_aileron", "left_inner_aileron", "right_outer_aileron", "left_outer_aileron",
-    *[f"spoiler_{i:02d}" for i in range(1, 13)],
-    "right_inner_elevator", "left_inner_elevator", "right_outer_elevator", "left_outer_elevator",
-    "stabilizer", "upper_rudder", "lower_rudder", "outer_flaps", "inner_flaps",
-    "engine_1", "engine_2", "engine_3", "engine_4", "landing_gear",
-]
 MODELS = ["nominal", "elevator_lock", "rudder_runaway"]
 
 
-def fly(path, *extra):
-    binary = os.environ.get("B747SIM")
-    if not binary:
-        raise AssertionError("B747SIM must name the b747sim executable (ctest sets it)")
-    out = subprocess.run([binary, "scenarios/nominal.yaml", "-o", str(path), "--set", "duration_s=20", "--set", "controller.kind=open_loop",
-                          "--set", "references=[]", "-q", *extra], cwd=ROOT, capture_output=True,
-                         text=True, timeout=120)
-    if out.returncode != 0:
-        raise AssertionError(f"b747sim failed ({out.returncode}):\n{out.stderr}")
+def fly_open_loop(path, *extra):
+    fly("scenarios/nominal.yaml", path, "--set", "duration_s=20", "--set", "controller.kind=open_loop",
+        "--set", "references=[]", *extra)
 
 
 def plot(log, out_dir, *extra):
@@ -93,33 +79,13 @@ def write_synthetic_log(path, seconds=60.0):
         events.create_dataset("text", data=["elevator lock at 2.33 deg", "elevator_lock"], dtype=strings)
 
 
-def png_header_and_distinct_rows(path):
-    """(width, height, bit depth, distinct scanlines among 50 sampled) read from the PNG itself:
-    a blank figure has a handful of distinct rows, a drawn one dozens."""
-    data = pathlib.Path(path).read_bytes()
-    if data[:8] != b"\x89PNG\r\n\x1a\n":
-        raise AssertionError(f"{path} is not a PNG")
-    width, height, depth, colour_type = struct.unpack(">IIBB", data[16:26])
-    chunks, at = [], 8
-    while at < len(data):
-        length, kind = struct.unpack(">I4s", data[at:at + 8])
-        if kind == b"IDAT":
-            chunks.append(data[at + 8:at + 8 + length])
-        at += 12 + length
-    raw = zlib.decompress(b"".join(chunks))
-    channels = {2: 3, 6: 4}[colour_type]
-    stride = 1 + width * channels
-    rows = {raw[row * stride:(row + 1) * stride] for row in range(0, height, max(1, height // 50))}
-    return width, height, depth, len(rows)
-
-
 class PlotRealFlight(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.dir = pathlib.Path(cls.tmp.name)
-        fly(cls.dir / "run.h5")
-        fly(cls.dir / "baseline.h5", "--seed", "7")
+        fly_open_loop(cls.dir / "run.h5")
+        fly_open_loop(cls.dir / "baseline.h5", "--seed", "7")
 
     @classmethod
     def tearDownClass(cls):

@@ -1,6 +1,5 @@
 """tools/to_tacview.py: the ACMI 2.2 text it writes parses back to the flight it came from."""
 import math
-import os
 import pathlib
 import re
 import subprocess
@@ -11,22 +10,17 @@ import unittest
 import h5py
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-TOOL = str(ROOT / "tools" / "to_tacview.py")
-PYTHON = "/usr/bin/python3"
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from b747sim_testing import PYTHON, ROOT, fly  # noqa: E402
+
 sys.path.insert(0, str(ROOT / "tools"))
 import b747log  # noqa: E402
 
+TOOL = str(ROOT / "tools" / "to_tacview.py")
 
-def fly(path):
-    binary = os.environ.get("B747SIM")
-    if not binary:
-        raise AssertionError("B747SIM must name the b747sim executable (ctest sets it)")
-    out = subprocess.run([binary, "scenarios/nominal.yaml", "-o", str(path), "--set", "duration_s=20",
-                          "--set", "references=[]", "-q"], cwd=ROOT, capture_output=True, text=True,
-                         timeout=120)
-    if out.returncode != 0:
-        raise AssertionError(f"b747sim failed ({out.returncode}):\n{out.stderr}")
+
+def fly_nominal(path):
+    fly("scenarios/nominal.yaml", path, "--set", "duration_s=20", "--set", "references=[]")
 
 
 def convert(log, *extra):
@@ -63,7 +57,7 @@ class TacviewFromAFlight(unittest.TestCase):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.dir = pathlib.Path(cls.tmp.name)
         cls.log = cls.dir / "run.h5"
-        fly(cls.log)
+        fly_nominal(cls.log)
 
     @classmethod
     def tearDownClass(cls):

@@ -2,16 +2,18 @@
 the exit codes, the layout of lin.h5, and the modes against the published CR-2144 values
 (Tables IX-5, IX-9; shared/reference/b747-data.md section 5) through the command line."""
 import math
-import os
 import pathlib
 import subprocess
+import sys
 import tempfile
 import unittest
 
 import h5py
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from b747sim_testing import ROOT, b747sim  # noqa: E402
+
 FC1 = str(ROOT / "scenarios" / "validation" / "cr2144_fc1.yaml")
 FC2 = str(ROOT / "scenarios" / "validation" / "cr2144_fc2.yaml")
 
@@ -24,13 +26,6 @@ PUBLISHED = {
                 roll_inv_T=1.11, spiral_inv_T=0.0427),
 }
 TABLE2_OUTPUTS = ["phi_rad", "theta_rad", "psi_rad", "V_tas_mps", "alpha_rad", "beta_rad", "h_m"]
-
-
-def b747sim():
-    path = os.environ.get("B747SIM")
-    if not path:
-        raise AssertionError("B747SIM must name the b747sim executable (ctest sets it)")
-    return path
 
 
 def run(*args):
