@@ -4,12 +4,16 @@
     /usr/bin/python3 tools/plot_open_loop.py LOG.h5 -o DIR [--response KIND] [--lin LIN.h5]
 
 KIND (default: the log's scenario name):
-  elevator_doublet  elevators, q, α, θ, V_TAS, h; the short period in q, the phugoid in V_TAS
-  aileron_step      ailerons, p, φ, β, r; the roll mode in p's rise, the Dutch roll in β
-  engine_out        engine EPR, β, r, φ, ψ, V_TAS; the Dutch roll in β, the phugoid in V_TAS
-Writes DIR/<KIND>.png and prints one line per measured mode: the period (and ζ, or τ) read from
-the response (tools/response_modes.py) and, with --lin (a `b747sim linearize` file of the same
-trim), the linearised value beside it. Reuses tools/plot_run.py's panels, event marks and style.
+  elevator_doublet  elevators, q, α, θ, V_TAS, h; the phugoid period from V_TAS's extrema, the
+                    short period (and phugoid) identified from q
+  aileron_step      ailerons, p, φ, β, r; the Dutch roll period from β's extrema, the Dutch
+                    roll, roll and spiral modes identified from β
+  engine_out        engine EPR, β, r, φ, ψ, V_TAS; the Dutch roll from β
+Writes DIR/<KIND>.png and prints one line per measured mode (tools/response_modes.py: period
+from the extrema, or ω_n, ζ, τ from the poles Prony's method fits) and, with --lin (a
+`b747sim linearize` file of the same trim), the linearised values beside it: CR-2144's mode
+table and the same rigid-body block with the altitude state, which the flight has.
+Reuses tools/plot_run.py's style, event marks and argument checks.
 """
 import argparse
 import math
@@ -85,25 +89,35 @@ class Measured:
 
 
 def measure(log, response):
+    """What the log shows of each mode, and a message for each measurement the log is too short
+    (or too quiet) for."""
     t = log["plant/time_s"]
-    found = []
+    found, problems = [], []
     for m in response.measurements:
         y = log[f"plant/{m.signal}"]
         t_to = min(m.t_to_s, t[-1])
         window = f"{m.t_from_s:g}-{t_to:g} s"
-        if m.order == 0:
-            how = f"{m.signal}, extrema {window}"
-            found.append(Measured(m.modes[0], how, m.signal, peak_period_s(t, y, m.t_from_s, t_to)))
+        try:
+            if m.order == 0:
+                how = f"{m.signal}, extrema {window}"
+                found.append(Measured(m.modes[0], how, m.signal, peak_period_s(t, y, m.t_from_s, t_to)))
+                continue
+            how = f"{m.signal}, Prony {m.order} poles {window}"
+            pairs, roots = pairs_and_roots(identified_poles(t, y, m.t_from_s, t_to, m.order))
+            wanted_pairs = sum(mode in PAIRS for mode in m.modes)
+            if len(pairs) < wanted_pairs or len(roots) < len(m.modes) - wanted_pairs:
+                raise ValueError(f"the fit found {len(pairs)} oscillatory pairs and {len(roots)} real poles "
+                                 f"over {window}")
+        except ValueError as e:
+            problems.append(f"{', '.join(m.modes)} not measured from {m.signal}: {e}")
             continue
-        how = f"{m.signal}, Prony {m.order} poles {window}"
-        pairs, roots = pairs_and_roots(identified_poles(t, y, m.t_from_s, t_to, m.order))
         for mode in m.modes:
             if mode in PAIRS:
                 wn, zeta = pairs[0] if mode == "phugoid" else pairs[-1]
                 found.append(Measured(mode, how, m.signal, damped_period_s(wn, zeta), wn, zeta))
             else:
                 found.append(Measured(mode, how, m.signal, math.nan, tau_s=roots[0] if mode == "roll" else roots[-1]))
-    return found
+    return found, problems
 
 
 RIGID_BODY = ["u_mps", "v_mps", "w_mps", "p_radps", "q_radps", "r_radps", "phi_rad", "theta_rad"]
@@ -218,11 +232,13 @@ def main(argv=None):
         if not has_plant_samples(log, "plot_open_loop"):
             return 1
         response = RESPONSES[kind]
-        found = measure(log, response)
+        found, problems = measure(log, response)
         path = draw(log, response, found, out, kind, args.dpi)
     print(path)
     for line in describe(found, linearised(args.lin) if args.lin else None):
         print(line)
+    for line in problems:
+        print(f"plot_open_loop: {line}", file=sys.stderr)
     return 0
 
 
