@@ -86,25 +86,19 @@ TEST_F(ConfigInclude, MissingIncludedFileIsPositionedAtItsPath) {
 }
 
 TEST_F(ConfigInclude, SetValuesAreReportedWhereTheyWereWritten) {
-  write("scenarios/s.yaml",
-        "name: x\n"
-        "engine:\n"
-        "  file: ../config/engine.yaml\n"
-        "  set:\n"
-        "    spool_tau_s: 99\n"
-        "    mass_kg: 3\n"
-        "    model[0]: x\n");
+  const std::string bad_set =
+      "name: x\n"
+      "engine:\n"
+      "  file: ../config/engine.yaml\n"
+      "  set:\n"
+      "    spool_tau_s: 99\n"
+      "    mass_kg: 3\n";
+  write("scenarios/s.yaml", bad_set + "    model[0]: x\n");
   const std::string s = path("scenarios/s.yaml");
   EXPECT_EQ(errors_of("scenarios/s.yaml"),
             (std::vector<std::string>{
                 s + ":7:5: engine.model[0]: 'model' is a scalar, not a sequence"}));
-  write("scenarios/s.yaml",
-        "name: x\n"
-        "engine:\n"
-        "  file: ../config/engine.yaml\n"
-        "  set:\n"
-        "    spool_tau_s: 99\n"
-        "    mass_kg: 3\n");
+  write("scenarios/s.yaml", bad_set);
   EXPECT_EQ(errors_of("scenarios/s.yaml"),
             (std::vector<std::string>{
                 s + ":5:18: engine.spool_tau_s: must be in [0.01, 20], got 99",

@@ -1,5 +1,6 @@
 """What the Python tests share: where the repository, Debian's interpreter and the build are,
-one quiet flight of b747sim, the Table A1 control names, and a look inside a PNG.
+one quiet flight of b747sim, the Table A1 control names, a test case with its own temporary
+directory, and a look inside a PNG.
 
 Not a test itself (ctest runs tests/python/test_*.py); a test imports it after putting this
 folder on sys.path."""
@@ -7,6 +8,8 @@ import os
 import pathlib
 import struct
 import subprocess
+import tempfile
+import unittest
 import zlib
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -45,6 +48,16 @@ def fly(scenario, log, *extra, timeout=120):
     if out.returncode != 0:
         raise AssertionError(f"b747sim failed ({out.returncode}):\n{out.stderr}")
     return out
+
+
+class TempDirTest(unittest.TestCase):
+    """A fresh temporary directory `self.dir` for every test, removed after it."""
+    prefix = "b747sim-"
+
+    def setUp(self):
+        tmp = tempfile.TemporaryDirectory(prefix=self.prefix)
+        self.addCleanup(tmp.cleanup)
+        self.dir = pathlib.Path(tmp.name)
 
 
 def png_header_and_distinct_rows(path):

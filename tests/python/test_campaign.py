@@ -7,14 +7,13 @@ import pathlib
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 import unittest
 
 import h5py
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from b747sim_testing import PNG_MAGIC, ROOT, b747sim  # noqa: E402
+from b747sim_testing import PNG_MAGIC, ROOT, TempDirTest, b747sim  # noqa: E402
 
 TOOL = ROOT / "tools" / "campaign"
 SMALL = ROOT / "scenarios" / "campaigns" / "small.yaml"
@@ -41,11 +40,8 @@ def joblog_ids(path):
         return [row["Command"].split()[-1] for row in csv.DictReader(f, delimiter="\t")]
 
 
-class LocalCampaign(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory(prefix="b747sim-campaign-")
-        self.addCleanup(self.tmp.cleanup)
-        self.dir = pathlib.Path(self.tmp.name)
+class LocalCampaign(TempDirTest):
+    prefix = "b747sim-campaign-"
 
     def write_campaign(self, name, text):
         path = self.dir / f"{name}.yaml"

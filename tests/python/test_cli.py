@@ -4,14 +4,13 @@ import pathlib
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 import unittest
 
 import h5py
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from b747sim_testing import ROOT, b747sim  # noqa: E402
+from b747sim_testing import ROOT, TempDirTest, b747sim  # noqa: E402
 
 SCENARIO = str(ROOT / "scenarios" / "nominal.yaml")
 # a short flight: the paper's reference events come later than this
@@ -23,14 +22,7 @@ def run(*args, **kwargs):
                           timeout=120, **kwargs)
 
 
-class CommandLine(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = pathlib.Path(self.tmp.name)
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
+class CommandLine(TempDirTest):
     def test_version_and_help(self):
         out = run("--version")
         self.assertEqual(out.returncode, 0)

@@ -5,14 +5,13 @@ import math
 import pathlib
 import subprocess
 import sys
-import tempfile
 import unittest
 
 import h5py
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from b747sim_testing import ROOT, b747sim  # noqa: E402
+from b747sim_testing import ROOT, TempDirTest, b747sim  # noqa: E402
 
 FC1 = str(ROOT / "scenarios" / "validation" / "cr2144_fc1.yaml")
 FC2 = str(ROOT / "scenarios" / "validation" / "cr2144_fc2.yaml")
@@ -107,14 +106,7 @@ class Trim(unittest.TestCase):
         self.assertIn("no_such_key", out.stderr)
 
 
-class Linearize(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = pathlib.Path(self.tmp.name)
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
+class Linearize(TempDirTest):
     def linearize(self, scenario, *extra):
         path = self.dir / "lin.h5"
         out = run("linearize", scenario, "-o", str(path), *extra)
