@@ -14,4 +14,10 @@ File create_reproducible_file(const std::string& path) {
   return File(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, create.get(), H5P_DEFAULT), "file create", path);
 }
 
+PropertyList untimed_creation(hid_t class_id, const std::string& path) {
+  PropertyList list(H5Pcreate(class_id), "property list", path);
+  check(H5Pset_obj_track_times(list.get(), 0), "disable time tracking", path);
+  return list;
+}
+
 }  // namespace b747::app::h5

@@ -59,14 +59,8 @@ std::vector<double> linear_state(const aircraft::State& x) {
   return z;
 }
 
-h5::PropertyList untimed(hid_t class_id, const std::string& path) {
-  h5::PropertyList list(H5Pcreate(class_id), "property list", path);
-  h5::check(H5Pset_obj_track_times(list.get(), 0), "disable time tracking", path);
-  return list;
-}
-
 h5::Dataset create_dataset(hid_t parent, const std::string& path, hid_t type, const h5::Dataspace& space) {
-  const h5::PropertyList create = untimed(H5P_DATASET_CREATE, path);
+  const h5::PropertyList create = h5::untimed_creation(H5P_DATASET_CREATE, path);
   return h5::Dataset(H5Dcreate2(parent, path.c_str(), type, space.get(), H5P_DEFAULT, create.get(), H5P_DEFAULT),
                      "dataset create", path);
 }
@@ -109,7 +103,7 @@ void write_strings(hid_t file, const std::string& path, const Strings& strings, 
 
 void write_modes(hid_t file, const ModeTable& m) {
   const std::string path = "/modes";
-  const h5::PropertyList create = untimed(H5P_GROUP_CREATE, path);
+  const h5::PropertyList create = h5::untimed_creation(H5P_GROUP_CREATE, path);
   const h5::Group group(H5Gcreate2(file, path.c_str(), H5P_DEFAULT, create.get(), H5P_DEFAULT), "group create", path);
   h5::write_attribute(group.get(), path, "description",
                       "modes of the bare airframe: eigenvalues of the [u v w p q r phi theta] block of A, "
