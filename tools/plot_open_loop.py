@@ -170,19 +170,20 @@ def describe(found, lin):
 
 
 def panel_title(signal, found):
-    notes = []
+    """The signal's name, then one line per measurement read from it."""
+    lines = {}
     for m in found:
         if m.signal != signal:
             continue
         name = m.mode.replace("_", " ")
         if m.mode not in PAIRS:
-            notes.append(f"{name} τ {m.tau_s:.2f} s")
+            note = f"{name} τ {m.tau_s:.2f} s"
         elif math.isnan(m.wn_radps):
-            notes.append(f"{name} period {m.period_s:.1f} s (extrema)")
+            note = f"{name} period {m.period_s:.1f} s (extrema)"
         else:
-            notes.append(f"{name} ω$_n$ {m.wn_radps:.3f}, ζ {m.zeta:.3f}")
-    text = SIGNAL_TEXT[signal]
-    return text + (": " + "; ".join(notes) if notes else "")
+            note = f"{name} ω$_n$ {m.wn_radps:.3f}, ζ {m.zeta:.3f}"
+        lines.setdefault(m.how, []).append(note)
+    return "\n".join([SIGNAL_TEXT[signal]] + ["; ".join(notes) for notes in lines.values()])
 
 
 def draw(log, response, found, out_dir, stem, dpi):
