@@ -10,6 +10,7 @@
 
 #include "app/version.h"
 #include "h5_attributes.h"
+#include "h5_file.h"
 #include "h5_handle.h"
 
 namespace b747::app {
@@ -58,25 +59,8 @@ std::vector<double> linear_state(const aircraft::State& x) {
   return z;
 }
 
-h5::File create_file(const std::string& path) {
-  // Errors become exceptions with context; HDF5's own stack printout would only be noise.
-  h5::check(H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), "disable error printing", path);
-  h5::PropertyList create(H5Pcreate(H5P_FILE_CREATE), "file property list", path);
-  h5::check(H5Pset_attr_creation_order(create.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
-            "attribute creation order", path);
-  // Without modification times, the same linearisation writes the same bytes.
-  h5::check(H5Pset_obj_track_times(create.get(), 0), "disable time tracking", path);
-  return h5::File(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, create.get(), H5P_DEFAULT), "file create", path);
-}
-
-h5::PropertyList untimed(hid_t class_id, const std::string& path) {
-  h5::PropertyList list(H5Pcreate(class_id), "property list", path);
-  h5::check(H5Pset_obj_track_times(list.get(), 0), "disable time tracking", path);
-  return list;
-}
-
 h5::Dataset create_dataset(hid_t parent, const std::string& path, hid_t type, const h5::Dataspace& space) {
-  const h5::PropertyList create = untimed(H5P_DATASET_CREATE, path);
+  const h5::PropertyList create = h5::untimed_creation(H5P_DATASET_CREATE, path);
   return h5::Dataset(H5Dcreate2(parent, path.c_str(), type, space.get(), H5P_DEFAULT, create.get(), H5P_DEFAULT),
                      "dataset create", path);
 }
@@ -119,7 +103,7 @@ void write_strings(hid_t file, const std::string& path, const Strings& strings, 
 
 void write_modes(hid_t file, const ModeTable& m) {
   const std::string path = "/modes";
-  const h5::PropertyList create = untimed(H5P_GROUP_CREATE, path);
+  const h5::PropertyList create = h5::untimed_creation(H5P_GROUP_CREATE, path);
   const h5::Group group(H5Gcreate2(file, path.c_str(), H5P_DEFAULT, create.get(), H5P_DEFAULT), "group create", path);
   h5::write_attribute(group.get(), path, "description",
                       "modes of the bare airframe: eigenvalues of the [u v w p q r phi theta] block of A, "
@@ -148,7 +132,7 @@ void write_modes(hid_t file, const ModeTable& m) {
 
 void write_linearization(const std::string& path, const Linearization& r) {
   const aircraft::LinearModel& lin = r.lin;
-  h5::File file = create_file(path);
+  h5::File file = h5::create_reproducible_file(path);
   const hid_t root = file.get();
   h5::write_attribute(root, "/", "version", version());
   h5::write_attribute(root, "/", "git_commit", git_commit());

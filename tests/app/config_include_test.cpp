@@ -5,6 +5,7 @@
 
 #include "app/config_reader.h"
 #include "app/config_writer.h"
+#include "config_errors.h"
 #include "config_test_types.h"
 
 namespace b747::app::test {
@@ -30,13 +31,7 @@ class ConfigInclude : public ::testing::Test {
   std::string path(const std::string& relative) const { return (root_ / relative).string(); }
   std::vector<std::string> errors_of(const std::string& scenario,
                                      const std::vector<std::string>& overrides = {}) {
-    try {
-      load_config<IncludingScenario>(path(scenario), overrides);
-    } catch (const ConfigError& error) {
-      return error.errors();
-    }
-    ADD_FAILURE() << "no error";
-    return {};
+    return config_errors([&] { load_config<IncludingScenario>(path(scenario), overrides); });
   }
 
   fs::path root_;
@@ -91,25 +86,19 @@ TEST_F(ConfigInclude, MissingIncludedFileIsPositionedAtItsPath) {
 }
 
 TEST_F(ConfigInclude, SetValuesAreReportedWhereTheyWereWritten) {
-  write("scenarios/s.yaml",
-        "name: x\n"
-        "engine:\n"
-        "  file: ../config/engine.yaml\n"
-        "  set:\n"
-        "    spool_tau_s: 99\n"
-        "    mass_kg: 3\n"
-        "    model[0]: x\n");
+  const std::string bad_set =
+      "name: x\n"
+      "engine:\n"
+      "  file: ../config/engine.yaml\n"
+      "  set:\n"
+      "    spool_tau_s: 99\n"
+      "    mass_kg: 3\n";
+  write("scenarios/s.yaml", bad_set + "    model[0]: x\n");
   const std::string s = path("scenarios/s.yaml");
   EXPECT_EQ(errors_of("scenarios/s.yaml"),
             (std::vector<std::string>{
                 s + ":7:5: engine.model[0]: 'model' is a scalar, not a sequence"}));
-  write("scenarios/s.yaml",
-        "name: x\n"
-        "engine:\n"
-        "  file: ../config/engine.yaml\n"
-        "  set:\n"
-        "    spool_tau_s: 99\n"
-        "    mass_kg: 3\n");
+  write("scenarios/s.yaml", bad_set);
   EXPECT_EQ(errors_of("scenarios/s.yaml"),
             (std::vector<std::string>{
                 s + ":5:18: engine.spool_tau_s: must be in [0.01, 20], got 99",

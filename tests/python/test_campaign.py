@@ -6,24 +6,18 @@ import os
 import pathlib
 import signal
 import subprocess
-import tempfile
+import sys
 import time
 import unittest
 
 import h5py
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from b747sim_testing import PNG_MAGIC, ROOT, TempDirTest, b747sim  # noqa: E402
+
 TOOL = ROOT / "tools" / "campaign"
 SMALL = ROOT / "scenarios" / "campaigns" / "small.yaml"
 NOMINAL = ROOT / "scenarios" / "nominal.yaml"
-PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
-
-
-def b747sim():
-    path = os.environ.get("B747SIM")
-    if not path:
-        raise AssertionError("B747SIM must name the b747sim executable (ctest sets it)")
-    return path
 
 
 def campaign(*args, env=None, timeout=120):
@@ -46,11 +40,8 @@ def joblog_ids(path):
         return [row["Command"].split()[-1] for row in csv.DictReader(f, delimiter="\t")]
 
 
-class LocalCampaign(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory(prefix="b747sim-campaign-")
-        self.addCleanup(self.tmp.cleanup)
-        self.dir = pathlib.Path(self.tmp.name)
+class LocalCampaign(TempDirTest):
+    prefix = "b747sim-campaign-"
 
     def write_campaign(self, name, text):
         path = self.dir / f"{name}.yaml"
