@@ -15,6 +15,7 @@ outer:
 excitation:
   switch_probability: 0.2  # PRBS: mean hold 0.5 s
 identification_s: 100      # j = 1000 samples at 10 Hz, as the paper
+identification_seed: 1     # the identification flights' own seed: the same data for every run (cached)
 nominal:                   # Table 1: aileron, elevator, rudder, engine
   spc:
     past_horizon: 20

@@ -28,6 +28,7 @@ struct Arguments {
   std::string fgfs;           // HOST:PORT
   double fgfs_rate_hz = 50.0;
   std::string realtime;       // "" = batch speed, else the factor ("1" for a bare --realtime)
+  bool no_cache = false;
 };
 
 std::string default_log_path(const Scenario& s) { return s.name + ".h5"; }
@@ -49,6 +50,7 @@ int fly_command(const Arguments& args) {
   options.live.fgfs = args.fgfs;
   options.live.fgfs_rate_hz = args.fgfs_rate_hz;
   options.live.realtime_factor = args.realtime.empty() ? 0.0 : std::stod(args.realtime);
+  options.use_cache = !args.no_cache;
   const RunSummary run = fly(scenario, options);
   if (!args.quiet) {
     std::printf("%s: %s, %.2f s simulated in %.3f s (%.0fx real time); log %s\n",
@@ -96,6 +98,8 @@ int main(int argc, char** argv) {
   cli.add_flag("--realtime{1}", fly_args.realtime,
                "hold the run to the wall clock; --realtime=FACTOR flies FACTOR times faster")
       ->check(CLI::Range(0.01, 1000.0));
+  cli.add_flag("--no-cache", fly_args.no_cache,
+               "fly the SPC's identification flights even if the cache ($B747SIM_CACHE_DIR) holds them");
   CLI::App* check = cli.add_subcommand("check", "validate a scenario and everything it includes, fly nothing");
   add_scenario_options(*check, check_args);
   // campaigns (app/campaign.h)

@@ -6,6 +6,8 @@
 #include "app/baseline_flight.h"
 #include "app/config_writer.h"
 #include "app/fault_monitor.h"
+#include "app/identification_cache.h"
+#include "app/version.h"
 #include "app/flight.h"
 #include "app/progress.h"
 #include "plant_channels.h"
@@ -39,6 +41,13 @@ FlightSetup setup_of(const Scenario& s, const aircraft::Model& model, int seed) 
   return setup;
 }
 
+// What, besides the mode, determines an identification flight: the cache key's first part.
+std::string identification_context(const Scenario& s) {
+  return "build: " + std::string(version()) + " " + std::string(git_commit()) + "\naircraft: " + to_yaml(*s.aircraft) + "\ninitial: " + to_yaml(s.initial) +
+         "\nturbulence: " + to_yaml(s.turbulence) + "\nwind: " + to_yaml(s.wind) + "\nsensors: " + to_yaml(s.sensors) +
+         "\nintegrator: " + to_yaml(s.integrator);
+}
+
 }  // namespace
 
 RunSummary fly(const Scenario& scenario, const RunOptions& options) {
@@ -55,6 +64,8 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
   log.set_attribute("seed", options.seed);
   log.set_attribute("sample_convention", "x(t_k) and the inputs applied on [t_k, t_k+1)");
   PlantChannels plant_log(log.group("/plant", 1.0 / kTick_s));
+  const IdentificationCache identification_cache =
+      options.use_cache ? IdentificationCache::from_environment() : IdentificationCache({});
   std::unique_ptr<FaultMonitor> monitor;
   std::unique_ptr<FlightController> controller, monitored;
   flight.set_recorder([&](const TickRecord& r) {
@@ -70,7 +81,8 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
     // the SPC flies its identification flights here: they can diverge like the run itself
     if (scenario.classifier) monitor = std::make_unique<FaultMonitor>(**scenario.classifier, model, scenario.initial, flight.trim(), &log);
     if (scenario.controller.kind == ControllerKind::spc)
-      controller = std::make_unique<SpcFlight>(**scenario.controller.spc, setup, flight.trim(), monitor.get(), &log);
+      controller = std::make_unique<SpcFlight>(**scenario.controller.spc, setup, flight.trim(), monitor.get(), &log,
+                                               IdentificationSource{&identification_cache, identification_context(scenario)});
     if (scenario.controller.kind == ControllerKind::baseline)
       controller = std::make_unique<BaselineController>(**scenario.controller.baseline, flight.trim().u);
     if (monitor) monitored = std::make_unique<MonitoredController>(*monitor, controller.get());

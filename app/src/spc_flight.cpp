@@ -1,6 +1,8 @@
 #include "app/spc_flight.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <optional>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -13,8 +15,37 @@ constexpr double kControlDt_s = kTick_s * kTicksPerControlStep;
 // identification flights draw their own turbulence and noise: a stream of their own per mode
 constexpr std::uint64_t kIdentificationStream = 0x1D3A'F11C'0000'0001ULL;
 
-std::uint64_t identification_seed(std::uint64_t run_seed, InputSetKind kind) {
-  return run_seed ^ (kIdentificationStream + static_cast<std::uint64_t>(kind));
+std::uint64_t identification_seed(int design_seed, InputSetKind kind) {
+  return static_cast<std::uint64_t>(design_seed) ^ (kIdentificationStream + static_cast<std::uint64_t>(kind));
+}
+
+std::string hex(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%a", x);
+  return text;
+}
+
+// Everything the mode adds to the run's context: the identification flight is a function of
+// the two together.
+std::string identification_key(const std::string& context, InputSetKind kind, const SpcModeParams& p,
+                               const SpcFlightParams& all, int samples) {
+  std::string key = context + "\nidentification: {set: " + std::string(to_string(kind)) + ", samples: " +
+                    std::to_string(samples) + ", seed: " + std::to_string(all.identification_seed) +
+                    ", switch_probability: " + hex(all.excitation.switch_probability) + ", amplitudes: [";
+  for (const double a : p.excitation_amplitude) key += hex(a) + ",";
+  return key + "]}";
+}
+
+IdentificationData identification_data(const IdentificationSource& source, const FlightSetup& setup,
+                                       InputSetKind kind, const SpcModeParams& p, const SpcFlightParams& all,
+                                       int samples) {
+  const std::string key = identification_key(source.context, kind, p, all, samples);
+  if (source.cache)
+    if (std::optional<IdentificationData> hit = source.cache->load(key)) return *std::move(hit);
+  IdentificationData data = identification_flight(setup, kind, p.excitation_amplitude, all.excitation, samples, {},
+                                                  identification_seed(all.identification_seed, kind));
+  if (source.cache) source.cache->store(key, data);
+  return data;
 }
 
 std::vector<double> zeros(int n) { return std::vector<double>(static_cast<std::size_t>(n), 0.0); }
@@ -40,14 +71,14 @@ struct SpcFlight::Mode {
   // The elevator-lock mode is identified on the unfaulted aircraft: its input set leaves the
   // elevators at trim, exactly where a lock at the trim position would hold them.
   Mode(InputSetKind kind, const SpcModeParams& p, const FlightSetup& setup,
-       const aircraft::TrimResult& trim, const aircraft::Outputs& y_trim, const SpcFlightParams& all)
+       const aircraft::TrimResult& trim, const aircraft::Outputs& y_trim, const SpcFlightParams& all,
+       const IdentificationSource& source)
       : set(kind, trim.u),
         spc(set.size(), static_cast<int>(aircraft::kNumOutputs), p.spc, operating_point(p, y_trim)),
         u(set.size()) {
     require_size(p.excitation_amplitude, static_cast<std::size_t>(set.size()), "excitation_amplitude");
     const int samples = static_cast<int>(std::lround(all.identification_s / kControlDt_s)) + p.spc.past_horizon;
-    const IdentificationData data = identification_flight(
-        setup, kind, p.excitation_amplitude, all.excitation, samples, {}, identification_seed(setup.seed, kind));
+    const IdentificationData data = identification_data(source, setup, kind, p, all, samples);
     spc.initialise(data.u, data.y);
     Eigen::VectorXd u_min(set.size()), u_max(set.size()), rate_min(set.size()), rate_max(set.size());
     set.limits(*setup.model, kControlDt_s, u_min.data(), u_max.data(), rate_min.data(), rate_max.data());
@@ -123,18 +154,20 @@ InputSetKind input_set_for(fdi::FaultMode mode, const std::string& fault_label) 
 }
 
 SpcFlight::SpcFlight(const SpcFlightParams& params, const FlightSetup& setup,
-                     const aircraft::TrimResult& trim, const FaultMonitor* monitor, RunLog* log)
+                     const aircraft::TrimResult& trim, const FaultMonitor* monitor, RunLog* log,
+                     IdentificationSource identification)
     : params_(params),
       setup_(setup),
       trim_(trim),
       monitor_(monitor),
       log_(log),
+      identification_(std::move(identification)),
       outer_(params.outer),
       y_(static_cast<Eigen::Index>(aircraft::kNumOutputs)),
       r_(static_cast<Eigen::Index>(aircraft::kNumOutputs)) {
   const aircraft::Data data = aircraft::make_data(*setup.model);
   y_trim_ = aircraft::true_outputs(aircraft::observe(*setup.model, data, trim.x.data()));
-  active_ = std::make_unique<Mode>(InputSetKind::nominal, params.nominal, setup, trim, y_trim_, params);
+  active_ = std::make_unique<Mode>(InputSetKind::nominal, params.nominal, setup, trim, y_trim_, params, identification_);
   history_ = std::make_unique<History>(params.nominal.spc.past_horizon);
   if (log) channels_ = std::make_unique<Channels>(*log);
 }
@@ -144,7 +177,7 @@ SpcFlight::~SpcFlight() = default;
 InputSetKind SpcFlight::active_set() const { return active_->set.kind(); }
 
 void SpcFlight::reconfigure(double t_s, InputSetKind kind) {
-  auto next = std::make_unique<Mode>(kind, mode_params(params_, kind), setup_, trim_, y_trim_, params_);
+  auto next = std::make_unique<Mode>(kind, mode_params(params_, kind), setup_, trim_, y_trim_, params_, identification_);
   const int p = next->spc.params().past_horizon;
   if (history_->full() && static_cast<std::size_t>(p) <= history_->size) {
     Eigen::MatrixXd u_past(next->set.size(), p), y_past(static_cast<Eigen::Index>(aircraft::kNumOutputs), p);

@@ -6,5 +6,5 @@ foreach(py ${pytests})
   add_test(NAME python.${name} COMMAND ${B747SIM_PYTHON} -m unittest -v ${py}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python.${name} PROPERTIES LABELS python ENVIRONMENT
-                       "B747SIM=$<TARGET_FILE:b747sim>;B747SIM_BINARY_DIR=${PROJECT_BINARY_DIR}")
+                       "B747SIM=$<TARGET_FILE:b747sim>;B747SIM_BINARY_DIR=${PROJECT_BINARY_DIR};B747SIM_CACHE_DIR=${PROJECT_BINARY_DIR}/identification-cache")
 endforeach()

@@ -20,6 +20,7 @@ struct RunOptions {
   bool show_progress = false;
   const std::atomic<bool>* stop = nullptr; // raised by SIGINT/SIGTERM
   fgfs::LiveOptions live;                  // FlightGear stream and real-time pacing (off by default)
+  bool use_cache = true;                   // identification data cache (identification_cache.h)
 };
 
 struct RunSummary {

@@ -10,6 +10,7 @@
 #include "app/fault_monitor.h"
 #include "app/flight.h"
 #include "app/identification.h"
+#include "app/identification_cache.h"
 #include "app/run_log.h"
 #include "control/outer_loop.h"
 #include "control/spc.h"
@@ -49,6 +50,10 @@ struct SpcFlightParams {
   control::OuterLoopParams outer;
   ExcitationParams excitation;
   double identification_s = 0.0;  // j / 10 Hz: the paper's 100 s
+  // The identification flights are part of the controller's design, not of the run: they draw
+  // their turbulence, noise and PRBS from this seed, so every run of a campaign starts from
+  // the same data (and the cache can serve it).
+  int identification_seed = 0;
   SpcModeParams nominal;          // Table 1 column by column
   SpcModeParams elevator_lock;
   SpcModeParams unanticipated;    // also flies anticipated faults without a set of their own
@@ -58,6 +63,7 @@ struct SpcFlightParams {
     v.field("outer", outer);
     v.field("excitation", excitation);
     v.field("identification_s", identification_s, 1.0, 1000.0);
+    v.field("identification_seed", identification_seed, 0, 2147483647);
     v.field("nominal", nominal);
     v.field("elevator_lock", elevator_lock);
     v.field("unanticipated", unanticipated);
@@ -70,13 +76,21 @@ struct SpcFlightParams {
 // unanticipated one.
 InputSetKind input_set_for(fdi::FaultMode mode, const std::string& fault_label);
 
+// Where the identification data come from: flown, or read from the cache. `context` is the
+// text of the run's configuration that determines the flight (aircraft, initial condition,
+// turbulence, wind, sensors, integrator, build); the mode adds its own part.
+struct IdentificationSource {
+  const IdentificationCache* cache = nullptr;
+  std::string context;
+};
+
 class SpcFlight : public FlightController {
  public:
   // Flies the nominal mode's identification flight at construction; a reconfiguration flies
   // that of its mode when it happens. `monitor` (may be null: no reconfiguration) must have
   // stepped before each step() of this controller; `log` may be null.
   SpcFlight(const SpcFlightParams& params, const FlightSetup& setup, const aircraft::TrimResult& trim,
-            const FaultMonitor* monitor, RunLog* log);
+            const FaultMonitor* monitor, RunLog* log, IdentificationSource identification = {});
   ~SpcFlight() override;
 
   void step(double t_s, const aircraft::Outputs& measured, const Setpoints& references,
@@ -95,6 +109,7 @@ class SpcFlight : public FlightController {
   aircraft::Outputs y_trim_;
   const FaultMonitor* monitor_;
   RunLog* log_;
+  IdentificationSource identification_;
   control::OuterLoop outer_;
   std::unique_ptr<Mode> active_;
   std::unique_ptr<History> history_;

@@ -1,0 +1,107 @@
+#include "app/identification_cache.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <system_error>
+#include <unistd.h>
+
+namespace b747::app {
+namespace {
+
+constexpr char kMagic[8] = {'B', '7', '4', '7', 'I', 'D', '0', '1'};
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+template <class T> void put(std::ofstream& out, const T& value) {
+  out.write(reinterpret_cast<const char*>(&value), sizeof value);
+}
+template <class T> bool get(std::ifstream& in, T& value) {
+  return static_cast<bool>(in.read(reinterpret_cast<char*>(&value), sizeof value));
+}
+
+void put_matrix(std::ofstream& out, const Eigen::MatrixXd& m) {
+  put(out, static_cast<std::int64_t>(m.rows()));
+  put(out, static_cast<std::int64_t>(m.cols()));
+  out.write(reinterpret_cast<const char*>(m.data()), static_cast<std::streamsize>(sizeof(double) * m.size()));
+}
+bool get_matrix(std::ifstream& in, Eigen::MatrixXd& m) {
+  std::int64_t rows = 0, cols = 0;
+  if (!get(in, rows) || !get(in, cols) || rows < 0 || cols < 0 || rows > 1000 || cols > 100'000'000 / (rows + 1))
+    return false;
+  m.resize(rows, cols);
+  return static_cast<bool>(in.read(reinterpret_cast<char*>(m.data()), static_cast<std::streamsize>(sizeof(double) * m.size())));
+}
+
+std::filesystem::path environment_directory() {
+  if (const char* dir = std::getenv("B747SIM_CACHE_DIR")) {
+    const std::string d(dir);
+    return d.empty() || d == "off" ? std::filesystem::path() : std::filesystem::path(d);
+  }
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "b747sim";
+  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "b747sim";
+  return {};
+}
+
+}  // namespace
+
+IdentificationCache::IdentificationCache(std::filesystem::path directory) : directory_(std::move(directory)) {}
+
+IdentificationCache IdentificationCache::from_environment() { return IdentificationCache(environment_directory()); }
+
+std::filesystem::path IdentificationCache::file_for(const std::string& key) const {
+  char name[32];
+  std::snprintf(name, sizeof name, "id-%016llx.bin", static_cast<unsigned long long>(fnv1a(key)));
+  return directory_ / name;
+}
+
+std::optional<IdentificationData> IdentificationCache::load(const std::string& key) const {
+  if (!enabled()) return std::nullopt;
+  std::ifstream in(file_for(key), std::ios::binary);
+  if (!in) return std::nullopt;
+  char magic[sizeof kMagic];
+  std::uint64_t key_size = 0;
+  if (!in.read(magic, sizeof magic) || std::string(magic, sizeof magic) != std::string(kMagic, sizeof kMagic) ||
+      !get(in, key_size) || key_size != key.size())
+    return std::nullopt;
+  std::string stored(key_size, '\0');
+  if (!in.read(stored.data(), static_cast<std::streamsize>(key_size)) || stored != key) return std::nullopt;
+  IdentificationData data;
+  if (!get_matrix(in, data.u) || !get_matrix(in, data.y) || data.u.cols() != data.y.cols()) return std::nullopt;
+  return data;
+}
+
+bool IdentificationCache::store(const std::string& key, const IdentificationData& data) const {
+  if (!enabled()) return false;
+  std::error_code ec;
+  std::filesystem::create_directories(directory_, ec);
+  const std::filesystem::path target = file_for(key);
+  std::filesystem::path temporary = target;
+  temporary += ".tmp" + std::to_string(static_cast<long long>(::getpid()));
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) return false;
+    out.write(kMagic, sizeof kMagic);
+    put(out, static_cast<std::uint64_t>(key.size()));
+    out.write(key.data(), static_cast<std::streamsize>(key.size()));
+    put_matrix(out, data.u);
+    put_matrix(out, data.y);
+    if (!out.flush()) {
+      std::filesystem::remove(temporary, ec);
+      return false;
+    }
+  }
+  std::filesystem::rename(temporary, target, ec);
+  if (ec) std::filesystem::remove(temporary, ec);
+  return !ec;
+}
+
+}  // namespace b747::app
