@@ -91,7 +91,10 @@ class LocalCampaign(TempDirTest):
         for heading in ("## Outcomes", "## Errors", "## Fault classification", "## Speed", "## Failures"):
             self.assertIn(heading, report)
         self.assertIn("| runaway | open_loop | 4 | 4 | 100 % |", report)
-        self.assertIn("No run logged /fdi", report)
+        # the scenario flies the classifier: the open-loop runaways are declared unanticipated, and
+        # nothing is declared before a fault
+        self.assertIn("| runaway | unanticipated | 4 |", report)
+        self.assertIn("false-alarm rate: 0 of 8 runs", report)
         for png in ("outcomes.png", "altitude_loss.png"):
             self.assertEqual((out / png).read_bytes()[:8], PNG_MAGIC, png)
         self.assertEqual((out / "failures.txt").read_text(), "")

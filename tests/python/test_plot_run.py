@@ -95,8 +95,9 @@ class PlotRealFlight(unittest.TestCase):
         out = plot(self.dir / "run.h5", self.dir / "figs", "--baseline", str(self.dir / "baseline.h5"))
         self.assertEqual(out.returncode, 0, out.stderr)
         names = sorted(p.name for p in (self.dir / "figs").iterdir())
-        # an open-loop log has no /control or /fdi: only the three plant figures
-        self.assertEqual(names, ["attitude_speed.png", "controls.png", "trajectory.png"])
+        # an open-loop log has no /control: the three plant figures and the classifier's (the
+        # scenario flies the classifier under any controller)
+        self.assertEqual(names, ["attitude_speed.png", "classifier.png", "controls.png", "trajectory.png"])
         for name in names:
             path = self.dir / "figs" / name
             self.assertGreater(path.stat().st_size, 30_000, name)
