@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "aircraft/dryden_scales.h"
 #include "fdi/b747_models.h"
 #include "fdi/mode.h"
 
@@ -40,6 +41,20 @@ double sin_flight_path(const aircraft::Outputs& y) {
          (std::sin(phi) * std::sin(b) + std::cos(phi) * std::sin(a) * std::cos(b)) * std::cos(th);
 }
 
+// config/fdi.yaml models light turbulence; a stronger one scales its gust deviations by the
+// ratio of the MIL-F-8785C sigmas at the trim altitude. Never below light: tuned there, the gust
+// model also covers what the linear bank misses of the nonlinear aircraft (with the turbulence
+// off and no gust model, the 25 deg turn was declared unanticipated).
+fdi::FdiConfig for_turbulence(fdi::FdiConfig config, const aircraft::TurbulenceParams& turbulence, double h_m) {
+  const double light = aircraft::dryden_scales(aircraft::TurbulenceIntensity::light, h_m).sigma_u_mps;
+  const double ratio = turbulence.intensity == aircraft::TurbulenceIntensity::off
+                           ? 1.0
+                           : std::max(1.0, aircraft::dryden_scales(turbulence.intensity, h_m).sigma_u_mps / light);
+  config.models.turbulence_std_mps *= ratio;
+  config.models.turbulence_rate_std_radps *= ratio;
+  return config;
+}
+
 }  // namespace
 
 struct FaultMonitor::Channels {
@@ -68,12 +83,13 @@ struct FaultMonitor::Channels {
   Channel nis_threshold, bank, V, h;
 };
 
-FaultMonitor::FaultMonitor(const fdi::FdiConfig& config, const aircraft::Model& model,
-                           const aircraft::TrimSpec& initial, const aircraft::TrimResult& trim, RunLog* log)
-    : config_(config),
+FaultMonitor::FaultMonitor(const fdi::FdiConfig& config, const aircraft::TurbulenceParams& turbulence,
+                           const aircraft::Model& model, const aircraft::TrimSpec& initial,
+                           const aircraft::TrimResult& trim, RunLog* log)
+    : config_(for_turbulence(config, turbulence, initial.h_m)),
       model_(model),
       initial_(initial),
-      classifier_(make_classifier(config, model, trim, false)),
+      classifier_(make_classifier(config_, model, trim, false)),
       y_(static_cast<Eigen::Index>(aircraft::kNumOutputs)),
       u_(static_cast<Eigen::Index>(aircraft::kNumControls)),
       log_(log) {
@@ -82,7 +98,7 @@ FaultMonitor::FaultMonitor(const fdi::FdiConfig& config, const aircraft::Model& 
   bank_avg_rad_ = op_.bank_rad;
   V_avg_mps_ = op_.V_tas_mps;
   h_avg_m_ = op_.h_m;
-  if (log) channels_ = std::make_unique<Channels>(*log, *classifier_, config.classifier.sample_time_s);
+  if (log) channels_ = std::make_unique<Channels>(*log, *classifier_, config_.classifier.sample_time_s);
 }
 
 FaultMonitor::~FaultMonitor() = default;

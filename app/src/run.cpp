@@ -79,7 +79,8 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
   RunSummary summary;
   try {
     // the SPC flies its identification flights here: they can diverge like the run itself
-    if (scenario.classifier) monitor = std::make_unique<FaultMonitor>(**scenario.classifier, model, scenario.initial, flight.trim(), &log);
+    if (scenario.classifier) monitor = std::make_unique<FaultMonitor>(**scenario.classifier, scenario.turbulence, model,
+                                                                   scenario.initial, flight.trim(), &log);
     if (scenario.controller.kind == ControllerKind::spc)
       controller = std::make_unique<SpcFlight>(**scenario.controller.spc, setup, flight.trim(), monitor.get(), &log,
                                                IdentificationSource{&identification_cache, identification_context(scenario)});

@@ -1,6 +1,6 @@
 """The classifier in the nonlinear flight (app/include/app/fault_monitor.h), flown under the
 baseline autopilot so the result does not depend on the SPC's tuning: no declaration over the
-whole paper trajectory (heading change, descent) in light turbulence; the paper's elevator lock
+whole paper trajectory (heading change, descent) in light and moderate turbulence and none; the paper's elevator lock
 classified as the elevator fault by T = 28 s; the rudder runaway declared unanticipated by
 T = 23.2 s (the paper's times, Sec. V). Fixed seeds; the many-seed figures are in docs/fdi.md."""
 import os
@@ -61,6 +61,14 @@ class ClassifierInFlight(unittest.TestCase):
                 heights = np.unique(f["fdi/operating_point/h_m"][:])
             self.assertGreater(banks.max(), 15.0)
             self.assertLess(heights.min(), 500.0)  # rebuilt in the descent, 200 m steps
+
+    def test_moderate_and_no_turbulence_raise_no_declaration_either(self):
+        # the bank's gust model follows the scenario's intensity (never below light's)
+        for intensity in ("moderate", "off"):
+            out, log = fly(self.tmp.name, "nominal", "--set", "turbulence.intensity=" + intensity)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            first, _ = declarations(log)
+            self.assertIsNone(first, f"{intensity}: {first}")
 
     def test_elevator_lock_is_classified_as_the_elevator_fault_by_28_s(self):
         out, log = fly(self.tmp.name, "elevator_lock", "--set", "duration_s=40", "--set", "references=[]")

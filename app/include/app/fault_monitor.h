@@ -18,6 +18,7 @@
 #include <limits>
 #include <memory>
 
+#include "aircraft/dryden.h"
 #include "aircraft/model.h"
 #include "aircraft/outputs.h"
 #include "aircraft/plant.h"
@@ -31,8 +32,10 @@ namespace b747::app {
 
 class FaultMonitor {
  public:
-  // `initial` is the run's trim specification (flaps, gear); `log` may be null.
-  FaultMonitor(const fdi::FdiConfig& config, const aircraft::Model& model, const aircraft::TrimSpec& initial,
+  // `initial` is the run's trim specification (flaps, gear); `turbulence` the run's, which
+  // scales the bank's gust model (config/fdi.yaml models light turbulence); `log` may be null.
+  FaultMonitor(const fdi::FdiConfig& config, const aircraft::TurbulenceParams& turbulence,
+               const aircraft::Model& model, const aircraft::TrimSpec& initial,
                const aircraft::TrimResult& trim, RunLog* log);
   ~FaultMonitor();
 
