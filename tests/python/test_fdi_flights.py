@@ -88,5 +88,22 @@ class ClassifierInFlight(unittest.TestCase):
         self.assertLessEqual(t, 23.2)
 
 
+    def test_faults_beyond_the_paper_are_told_apart(self):
+        ailerons = "[left_inner_aileron, right_inner_aileron, left_outer_aileron, right_outer_aileron]"
+        cases = {
+            "stabilizer_runaway": "[{t_s: 18, kind: runaway, controls: [stabilizer], target_deg: 2, rate_deg_s: 0.5}]",
+            "aileron_lock": "[{t_s: 18, kind: lock_in_place, controls: " + ailerons + "}]",
+            "unanticipated": "[{t_s: 18, kind: engine_failure, controls: [engine_1]}]",
+        }
+        for expected, faults in cases.items():
+            out, log = fly(self.tmp.name, "nominal", "--set", "duration_s=45", "--set", "references=[]",
+                           "--set", "faults=" + faults)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            (label, t), _ = declarations(log)
+            self.assertEqual(label, expected)
+            self.assertGreater(t, 18.0)
+            self.assertLessEqual(t, 28.0, expected)
+
+
 if __name__ == "__main__":
     unittest.main()
