@@ -70,23 +70,21 @@ class ClassifierInFlight(unittest.TestCase):
             first, _ = declarations(log)
             self.assertIsNone(first, f"{intensity}: {first}")
 
-    def test_elevator_lock_is_classified_as_the_elevator_fault_by_28_s(self):
-        out, log = fly(self.tmp.name, "elevator_lock", "--set", "duration_s=40", "--set", "references=[]")
+    def declared_within(self, scenario, expected, latest_s, *overrides):
+        """Flies 18 s of level flight into the fault and asserts the first declaration."""
+        out, log = fly(self.tmp.name, scenario, "--set", "duration_s=45", "--set", "references=[]", *overrides)
         self.assertEqual(out.returncode, 0, out.stderr)
         (label, t), events = declarations(log)
-        self.assertEqual(label, "elevator_lock")
+        self.assertEqual(label, expected)
         self.assertGreater(t, 18.0)
-        self.assertLessEqual(t, 28.0)
-        self.assertIn((round(t, 6), "fdi", "declared elevator_lock"), [(round(a, 6), b, c) for a, b, c in events])
+        self.assertLessEqual(t, latest_s, expected)
+        self.assertIn((round(t, 6), "fdi", "declared " + expected), [(round(a, 6), b, c) for a, b, c in events])
+
+    def test_elevator_lock_is_classified_as_the_elevator_fault_by_28_s(self):
+        self.declared_within("elevator_lock", "elevator_lock", 28.0)
 
     def test_rudder_runaway_is_declared_unanticipated_by_23_2_s(self):
-        out, log = fly(self.tmp.name, "rudder_runaway", "--set", "duration_s=40", "--set", "references=[]")
-        self.assertEqual(out.returncode, 0, out.stderr)
-        (label, t), _ = declarations(log)
-        self.assertEqual(label, "unanticipated")
-        self.assertGreater(t, 18.0)
-        self.assertLessEqual(t, 23.2)
-
+        self.declared_within("rudder_runaway", "unanticipated", 23.2)
 
     def test_faults_beyond_the_paper_are_told_apart(self):
         ailerons = "[left_inner_aileron, right_inner_aileron, left_outer_aileron, right_outer_aileron]"
@@ -96,13 +94,7 @@ class ClassifierInFlight(unittest.TestCase):
             "unanticipated": "[{t_s: 18, kind: engine_failure, controls: [engine_1]}]",
         }
         for expected, faults in cases.items():
-            out, log = fly(self.tmp.name, "nominal", "--set", "duration_s=45", "--set", "references=[]",
-                           "--set", "faults=" + faults)
-            self.assertEqual(out.returncode, 0, out.stderr)
-            (label, t), _ = declarations(log)
-            self.assertEqual(label, expected)
-            self.assertGreater(t, 18.0)
-            self.assertLessEqual(t, 28.0, expected)
+            self.declared_within("nominal", expected, 28.0, "--set", "faults=" + faults)
 
 
 if __name__ == "__main__":
