@@ -3,14 +3,13 @@
 // Invariant between active-set changes: x minimises the objective subject to a_jᵀx = b_j for the
 // active rows j (with one violated row p partly enforced during a chain of drops), and the
 // active multipliers are λ ≥ 0, so every iterate is dual feasible; each step raises the dual
-// objective until no row is violated. The factorisation kept is J = L⁻ᵀQ with H = LLᵀ and
+// objective until no row is violated. The factorisation kept is J = L⁻ᵀQ with H = LLᵀ = UᵀU and
 // L⁻¹N_A = Q[R; 0]; then JᵀHJ = I, J₂ = J(:, q:n) spans the H-orthogonal complement of the
-// active normals, and adds/drops are Givens rotations of J's columns and R's rows.
+// active normals; an add is a Householder reflection of J₂, a drop Givens rotations of J's
+// columns and R's rows.
 #include "control/qp.h"
 
 #include <algorithm>
-
-#include <Eigen/Jacobi>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -27,6 +26,28 @@ constexpr double kZeroRowTol = 1e-14;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The plane rotation G = [c −s; s c] with Gᵀ[p; q] = [r; 0].
+struct Givens {
+  double c = 1.0, s = 0.0, r = 0.0;
+  Givens(double p, double q) : r(std::sqrt(p * p + q * q)) {
+    if (r > 0.0) {
+      c = p / r;
+      s = q / r;
+    }
+  }
+  // (u, v) ← (c·u + s·v, c·v − s·u): columns times G, or rows times Gᵀ.
+  void apply(double& u, double& v) const {
+    const double a = u;
+    u = c * a + s * v;
+    v = c * v - s * a;
+  }
+  void apply_to_columns(Eigen::MatrixXd& M, Eigen::Index i, Eigen::Index j) const {
+    double* u = M.col(i).data();
+    double* v = M.col(j).data();
+    for (Eigen::Index k = 0; k < M.rows(); ++k) apply(u[k], v[k]);
+  }
+};
+
 }  // namespace
 
 const char* to_string(QpStatus status) {
@@ -40,14 +61,14 @@ const char* to_string(QpStatus status) {
 }
 
 DenseQp::DenseQp(int num_variables, int num_constraints, QpSettings settings)
-    // constructed in place: assigning a temporary LLT copies its uninitialised status fields
-    : n_(num_variables), m_(num_constraints), settings_(settings), llt_(std::max(num_variables, 1)) {
+    : n_(num_variables), m_(num_constraints), settings_(settings) {
   if (n_ < 1) throw std::invalid_argument("DenseQp: need at least one variable");
   if (m_ < 0) throw std::invalid_argument("DenseQp: negative number of constraints");
   if (settings_.max_iterations < 0) throw std::invalid_argument("DenseQp: max_iterations < 0");
   if (!(settings_.feasibility_tol > 0.0)) {
     throw std::invalid_argument("DenseQp: feasibility_tol must be positive");
   }
+  U_.setZero(n_, n_);
   J_.setZero(n_, n_);
   R_.setZero(n_, n_);
   x_.setZero(n_);
@@ -59,6 +80,7 @@ DenseQp::DenseQp(int num_variables, int num_constraints, QpSettings settings)
   w_.setZero(n_);
   Ax_.setZero(m_);
   inv_row_norm_.setZero(m_);
+  b_scaled_.setZero(m_);
   row_kind_.assign(static_cast<std::size_t>(m_), RowKind::skipped);
   active_.assign(static_cast<std::size_t>(n_), -1);
   x_solved_.setZero(n_);
@@ -95,30 +117,32 @@ QpStatus DenseQp::run(const Eigen::Ref<const Eigen::MatrixXd>& H,
                       const Eigen::Ref<const Eigen::MatrixXd>& A,
                       const Eigen::Ref<const Eigen::VectorXd>& b) {
   if (!H.allFinite() || !g.allFinite() || b.hasNaN()) return QpStatus::numerical_failure;
-  llt_.compute(H);
-  if (llt_.info() != Eigen::Success) return QpStatus::numerical_failure;
-  J_.setIdentity();
-  llt_.matrixU().solveInPlace(J_);  // J = L⁻ᵀ, the factor for an empty active set
+  if (!factorize(H)) return QpStatus::numerical_failure;
 
-  if (const QpStatus rows = classify_rows(A, b); rows != QpStatus::solved) return rows;
+  std::fill(row_kind_.begin(), row_kind_.end(), RowKind::candidate);  // until classified
+  start_from_empty_set(g, b);
+  if (settings_.warm_start && num_solved_active_warm_ > 0) load_warm_start(g, A, b);
 
-  q_ = 0;
-  if (settings_.warm_start && num_solved_active_warm_ > 0) {
-    load_warm_start(g, A, b);
-  } else {
-    solve_on_active_set(g, b);  // the unconstrained minimiser −H⁻¹g
+  product_and_row_norms(A);
+  if (const QpStatus rows = classify_rows(b); rows != QpStatus::solved) return rows;
+  if (warm_set_conflicts_) {  // a warm row turned out to be a zero row: start cold instead
+    for (int j = 0; j < q_; ++j) {
+      if (row_kind_[active_[j]] == RowKind::active) row_kind_[active_[j]] = RowKind::candidate;
+    }
+    start_from_empty_set(g, b);
+    Ax_.noalias() = A * x_;
   }
 
   const double tol = settings_.feasibility_tol;
-  for (;;) {
-    Ax_.noalias() = A * x_;
+  for (bool have_Ax = true;; have_Ax = false) {
+    // Violations (a_iᵀx − b_i)/‖a_i‖; the most violated candidate row enters next.
+    if (!have_Ax) Ax_.noalias() = A * x_;
+    Ax_.array() = Ax_.array() * inv_row_norm_.array() - b_scaled_.array();
     int p = -1;
     double worst = tol;
     for (int i = 0; i < m_; ++i) {
-      if (row_kind_[i] != RowKind::candidate) continue;
-      const double violation = (Ax_(i) - b(i)) * inv_row_norm_(i);
-      if (violation > worst) {
-        worst = violation;
+      if (Ax_(i) > worst && row_kind_[i] == RowKind::candidate) {
+        worst = Ax_(i);
         p = i;
       }
     }
@@ -126,7 +150,7 @@ QpStatus DenseQp::run(const Eigen::Ref<const Eigen::MatrixXd>& H,
 
     // Raise λ_p from 0 while keeping stationarity, until row p is active (full step) or an
     // active multiplier reaches 0 (partial step: drop that row and go on with the same p).
-    double lambda_p = 0.0;
+    // λ_p itself only grows, so it never blocks, and the full step recomputes it.
     for (;;) {
       if (iterations_ >= settings_.max_iterations) return QpStatus::max_iterations;
       const int q = q_;
@@ -161,7 +185,7 @@ QpStatus DenseQp::run(const Eigen::Ref<const Eigen::MatrixXd>& H,
       }
 
       if (t_full <= t_partial) {
-        add_projected_row(p, lambda_p + t_full);
+        add_projected_row(p);
         ++iterations_;
         solve_on_active_set(g, b);
         lambda_active_.head(q_) = lambda_active_.head(q_).cwiseMax(0.0);  // rounding only
@@ -173,7 +197,6 @@ QpStatus DenseQp::run(const Eigen::Ref<const Eigen::MatrixXd>& H,
         x_ -= t_partial * z_;
       }
       lambda_active_.head(q) += t_partial * r;
-      lambda_p += t_partial;
       drop_active(blocking);
       ++iterations_;
     }
@@ -184,30 +207,82 @@ QpStatus DenseQp::run(const Eigen::Ref<const Eigen::MatrixXd>& H,
   return QpStatus::solved;
 }
 
-QpStatus DenseQp::classify_rows(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                                const Eigen::Ref<const Eigen::VectorXd>& b) {
-  // Squared row norms, accumulated column by column (A is column-major).
-  inv_row_norm_.setZero();
-  for (int j = 0; j < n_; ++j) inv_row_norm_ += A.col(j).cwiseAbs2();
+void DenseQp::start_from_empty_set(const Eigen::Ref<const Eigen::VectorXd>& g,
+                                   const Eigen::Ref<const Eigen::VectorXd>& b) {
+  // J = L⁻ᵀ = U⁻¹, column by column: U J(:, k) = e_k gives
+  // J(0:k, k) = −J(0:k, 0:k) U(0:k, k) / U(k, k), a triangular product with the columns before.
+  J_.setZero();
+  for (int k = 0; k < n_; ++k) {
+    const double inv_diag = 1.0 / U_(k, k);
+    auto column = J_.col(k).head(k);
+    column.noalias() = J_.topLeftCorner(k, k).triangularView<Eigen::Upper>() * U_.col(k).head(k);
+    column *= -inv_diag;
+    J_(k, k) = inv_diag;
+  }
+  q_ = 0;
+  solve_on_active_set(g, b);  // the unconstrained minimiser −H⁻¹g
+}
+
+void DenseQp::product_and_row_norms(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+  // Reading A dominates the cost at these sizes, so the squared row norms share the first pass
+  // over A with the first product Ax, four columns per sweep to cut loads and stores of the
+  // m-vectors by four.
+  auto& norm_sq = inv_row_norm_;
+  Ax_.setZero();
+  norm_sq.setZero();
+  int j = 0;
+  for (; j + 4 <= n_; j += 4) {
+    Ax_ += x_(j) * A.col(j) + x_(j + 1) * A.col(j + 1) + x_(j + 2) * A.col(j + 2) +
+           x_(j + 3) * A.col(j + 3);
+    norm_sq += A.col(j).cwiseAbs2() + A.col(j + 1).cwiseAbs2() + A.col(j + 2).cwiseAbs2() +
+               A.col(j + 3).cwiseAbs2();
+  }
+  for (; j < n_; ++j) {
+    Ax_ += x_(j) * A.col(j);
+    norm_sq += A.col(j).cwiseAbs2();
+  }
+}
+
+bool DenseQp::factorize(const Eigen::Ref<const Eigen::MatrixXd>& H) {
+  // Bordered Cholesky H = UᵀU from the lower triangle (the documented contract: callers such as
+  // the SPC fill only that one): Uᵀ(0:k, 0:k) U(0:k, k) = H(k, 0:k)ᵀ and
+  // U(k, k)² = H(k, k) − ‖U(0:k, k)‖². Hand-written because at n ≈ 36 Eigen's blocked LLT and
+  // the matching triangular inverse spend more time packing blocks than computing.
+  for (int k = 0; k < n_; ++k) {
+    auto column = U_.col(k).head(k);
+    column = H.row(k).head(k).transpose();
+    U_.topLeftCorner(k, k).triangularView<Eigen::Upper>().transpose().solveInPlace(column);
+    const double pivot = H(k, k) - column.squaredNorm();
+    if (!(pivot > 0.0)) return false;  // not positive definite (or NaN)
+    U_(k, k) = std::sqrt(pivot);
+  }
+  return true;
+}
+
+QpStatus DenseQp::classify_rows(const Eigen::Ref<const Eigen::VectorXd>& b) {
+  auto& norm_sq = inv_row_norm_;  // on entry
   double largest = 0.0;
   for (int i = 0; i < m_; ++i) {
     if (b(i) == kInf) continue;
-    if (!std::isfinite(inv_row_norm_(i))) return QpStatus::numerical_failure;
-    largest = std::max(largest, inv_row_norm_(i));
+    if (!std::isfinite(norm_sq(i))) return QpStatus::numerical_failure;
+    largest = std::max(largest, norm_sq(i));
   }
   const double zero_sq = kZeroRowTol * kZeroRowTol * largest;
+  // Skipped rows get scaled bound +∞ and weight 0, so the scan sees them as −∞ (or NaN for a
+  // non-finite row with b = +∞), never as the most violated row.
+  warm_set_conflicts_ = false;
   for (int i = 0; i < m_; ++i) {
-    const double norm_sq = inv_row_norm_(i);
-    if (b(i) == kInf) {
+    if (b(i) == kInf || norm_sq(i) <= zero_sq) {
+      if (b(i) < -settings_.feasibility_tol) return QpStatus::infeasible;  // 0·x ≤ b < 0
+      warm_set_conflicts_ = warm_set_conflicts_ || row_kind_[i] == RowKind::active;
       row_kind_[i] = RowKind::skipped;
-    } else if (norm_sq <= zero_sq) {
-      if (b(i) < -settings_.feasibility_tol) return QpStatus::infeasible;  // 0 ≤ b < 0
-      row_kind_[i] = RowKind::skipped;
+      norm_sq(i) = 0.0;
+      b_scaled_(i) = kInf;
     } else if (b(i) == -kInf) {
       return QpStatus::infeasible;
     } else {
-      row_kind_[i] = RowKind::candidate;
-      inv_row_norm_(i) = 1.0 / std::sqrt(norm_sq);
+      norm_sq(i) = 1.0 / std::sqrt(norm_sq(i));
+      b_scaled_(i) = b(i) * norm_sq(i);
     }
   }
   return QpStatus::solved;
@@ -216,11 +291,12 @@ QpStatus DenseQp::classify_rows(const Eigen::Ref<const Eigen::MatrixXd>& A,
 void DenseQp::load_warm_start(const Eigen::Ref<const Eigen::VectorXd>& g,
                               const Eigen::Ref<const Eigen::MatrixXd>& A,
                               const Eigen::Ref<const Eigen::VectorXd>& b) {
-  // Re-enter the previous active rows that are still constraints and stay independent.
+  // Re-enter the previous active rows that are still finite constraints and stay independent
+  // (this also rejects exact zero rows; tiny ones are caught when the rows are classified).
   for (int k = 0; k < num_solved_active_warm_; ++k) {
     const int row = solved_active_[k];
-    if (row_kind_[row] != RowKind::candidate) continue;
-    if (project_row(A, row)) add_projected_row(row, 0.0);
+    if (!std::isfinite(b(row))) continue;
+    if (project_row(A, row)) add_projected_row(row);
   }
   // The minimiser on that set is a valid dual start only if its multipliers are ≥ 0; drop the
   // most negative one until they are (ending, at worst, at the empty set: a cold start).
@@ -247,21 +323,27 @@ bool DenseQp::project_row(const Eigen::Ref<const Eigen::MatrixXd>& A, int row) {
   return d2_sq > kDependenceTol * kDependenceTol * d_.squaredNorm();
 }
 
-void DenseQp::add_projected_row(int row, double lambda) {
-  // Rotate d's complement part into its entry q; the same rotations applied to J's columns keep
-  // Jᵀa_row = d, and leave Jᵀ N_A = [R; 0] untouched since they act on columns ≥ q only.
+void DenseQp::add_projected_row(int row) {
+  // A Householder reflection P of the complement maps d₂ to αe₁; with J₂ ← J₂P (P = Pᵀ) the
+  // relation Jᵀa_row = d still holds, and Jᵀ N_A = [R; 0] is untouched since J₁ is unchanged.
+  // One reflection costs 4n(n−q) flops against 6n(n−q) for a chain of Givens rotations.
   const int q = q_;
-  Eigen::JacobiRotation<double> rotation;
-  for (int j = n_ - 1; j > q; --j) {
-    double merged = 0.0;
-    rotation.makeGivens(d_(j - 1), d_(j), &merged);
-    d_(j - 1) = merged;
-    d_(j) = 0.0;
-    J_.applyOnTheRight(j - 1, j, rotation);
+  const int free_dims = n_ - q;
+  auto d2 = d_.tail(free_dims);
+  if (free_dims > 1 && d2.tail(free_dims - 1).squaredNorm() > 0.0) {
+    const double alpha = d2(0) > 0.0 ? -d2.norm() : d2.norm();
+    d2(0) -= alpha;  // d₂ becomes v = d₂ − αe₁
+    const double beta = 2.0 / d2.squaredNorm();
+    auto w = w_.head(n_);
+    w.noalias() = J_.rightCols(free_dims) * d2;
+    w *= beta;
+    J_.rightCols(free_dims).noalias() -= w * d2.transpose();
+    d2.setZero();
+    d2(0) = alpha;
   }
   R_.col(q).head(q + 1) = d_.head(q + 1);
   active_[q] = row;
-  lambda_active_(q) = lambda;
+  lambda_active_(q) = 0.0;  // set by the solve_on_active_set that follows every add
   row_kind_[row] = RowKind::active;
   ++q_;
 }
@@ -275,15 +357,12 @@ void DenseQp::drop_active(int position) {
     lambda_active_(c) = lambda_active_(c + 1);
   }
   // R is now upper Hessenberg from column `position`; restore the triangle row pair by row pair.
-  Eigen::JacobiRotation<double> rotation;
   for (int c = position; c + 1 < q; ++c) {
-    double merged = 0.0;
-    rotation.makeGivens(R_(c, c), R_(c + 1, c), &merged);
-    R_(c, c) = merged;
+    const Givens rotation(R_(c, c), R_(c + 1, c));
+    R_(c, c) = rotation.r;
     R_(c + 1, c) = 0.0;
-    const int right = q - 2 - c;  // columns c+1 .. q-2
-    if (right > 0) R_.middleCols(c + 1, right).applyOnTheLeft(c, c + 1, rotation.adjoint());
-    J_.applyOnTheRight(c, c + 1, rotation);
+    for (int k = c + 1; k + 1 < q; ++k) rotation.apply(R_(c, k), R_(c + 1, k));
+    rotation.apply_to_columns(J_, c, c + 1);
   }
   --q_;
 }

@@ -88,6 +88,8 @@ class AllocationCounter {
   }
 };
 
+// Each kind of allocation is counted on its own; the results escape through volatile stores, so
+// the compiler cannot elide a malloc/free pair. The hook is live, so a zero below is a real zero.
 TEST(QpAlloc, CounterSeesMallocNewAndEigen) {
   void* volatile sink = nullptr;
   {

@@ -265,6 +265,13 @@ TEST(QpCases, WarmStartCornerCasesAgreeWithColdStart) {
   expect_same(qp, "active rows zeroed");
   solve(warm, base);
   qp = base;
+  for (const int i : warm.active_set()) {  // tiny rather than zero: caught after the warm load
+    qp.A.row(i) *= 1e-20;
+    qp.b(i) = 1.0;
+  }
+  expect_same(qp, "active rows made negligible");
+  solve(warm, base);
+  qp = base;
   const int first_active = warm.active_set()[0];
   qp.A.row(warm.active_set()[1]) = 2.0 * base.A.row(first_active);  // dependent warm rows
   qp.b(warm.active_set()[1]) = 2.0 * base.b(first_active);
@@ -276,6 +283,27 @@ TEST(QpCases, WarmStartCornerCasesAgreeWithColdStart) {
   ASSERT_EQ(solve(cold, base), QpStatus::solved);
   EXPECT_EQ(warm.iterations(), cold.iterations());
   EXPECT_EQ(warm.solution(), cold.solution());  // same arithmetic: bit-identical
+}
+
+TEST(QpCases, WarmRowThatBecomesNegligibleFallsBackToColdStart) {
+  // min ½x² − x with x ≤ 0.5 (active) and x ≤ 10; then the first row shrinks to 10⁻¹⁵ of the
+  // largest row, below the zero-row threshold, so it no longer counts and x = 1.
+  Qp qp;
+  qp.H = MatrixXd::Identity(1, 1);
+  qp.g = VectorXd::Constant(1, -1.0);
+  qp.A = MatrixXd::Ones(2, 1);
+  qp.b.resize(2);
+  qp.b << 0.5, 10.0;
+  DenseQp warm(1, 2);
+  ASSERT_EQ(solve(warm, qp), QpStatus::solved);
+  ASSERT_EQ(warm.active_set_size(), 1);
+  EXPECT_DOUBLE_EQ(warm.solution()(0), 0.5);
+  qp.A(0, 0) = 1e-15;
+  qp.b(0) = 0.5e-15;
+  ASSERT_EQ(solve(warm, qp), QpStatus::solved);
+  EXPECT_DOUBLE_EQ(warm.solution()(0), 1.0);
+  EXPECT_EQ(warm.active_set_size(), 0);
+  EXPECT_EQ(warm.multipliers(), VectorXd::Zero(2));
 }
 
 TEST(QpCases, RowOrderAndRowScaleDoNotMatter) {
@@ -318,6 +346,21 @@ TEST(QpCases, IllConditionedHessian) {
   DenseQp solver(20, 100);
   ASSERT_EQ(solve(solver, qp), QpStatus::solved);
   EXPECT_LE(kkt_residuals(qp, solver.solution(), solver.multipliers()).max(), 1e-9);
+}
+
+TEST(QpCases, OnlyTheLowerTriangleOfTheHessianIsRead) {
+  // The SPC fills only the lower triangle of H (a rank update); whatever the strictly upper
+  // triangle holds must not change the result. A solver reading the upper triangle instead
+  // would see a different (here indefinite or badly wrong) Hessian.
+  Random random(12);
+  const Qp qp = qp_test::random_feasible_qp(random, 35, 420);
+  Qp lower = qp;
+  lower.H.triangularView<Eigen::StrictlyUpper>().setConstant(-7.0);
+  DenseQp full(35, 420), only_lower(35, 420);
+  ASSERT_EQ(solve(full, qp), QpStatus::solved);
+  ASSERT_EQ(solve(only_lower, lower), QpStatus::solved);
+  EXPECT_EQ(full.solution(), only_lower.solution());  // same arithmetic: bit-identical
+  EXPECT_EQ(full.multipliers(), only_lower.multipliers());
 }
 
 TEST(QpCases, DeterministicResults) {

@@ -3,7 +3,7 @@
 //   minimise   ½ xᵀ H x + gᵀ x     over x ∈ ℝⁿ
 //   subject to A x ≤ b              (m rows; a row with b = +∞ is inactive and never added)
 //
-// H must be symmetric positive definite (its lower triangle is read). The algorithm is the
+// H must be symmetric positive definite (only its lower triangle is read). The algorithm is the
 // Goldfarb–Idnani dual active-set method, warm-started from the previous solve's active set when
 // one exists. A status says how a solve ended; only misuse (wrong sizes) throws. solution(),
 // multipliers() and active_set() describe the last *solved* problem and are never overwritten by
@@ -11,7 +11,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Cholesky>
 #include <span>
 #include <vector>
 
@@ -66,16 +65,24 @@ class DenseQp {
                const Eigen::Ref<const Eigen::VectorXd>& g,
                const Eigen::Ref<const Eigen::MatrixXd>& A,
                const Eigen::Ref<const Eigen::VectorXd>& b);
-  QpStatus classify_rows(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                         const Eigen::Ref<const Eigen::VectorXd>& b);
+  // H = UᵀU; false unless H is positive definite.
+  bool factorize(const Eigen::Ref<const Eigen::MatrixXd>& H);
+  // J = L⁻ᵀ, no active rows, x = −H⁻¹g.
+  void start_from_empty_set(const Eigen::Ref<const Eigen::VectorXd>& g,
+                            const Eigen::Ref<const Eigen::VectorXd>& b);
+  // Ax_ = A x and the squared row norms into inv_row_norm_, in one pass over A.
+  void product_and_row_norms(const Eigen::Ref<const Eigen::MatrixXd>& A);
+  // From the squared row norms in inv_row_norm_: skipped rows, 1/‖a_i‖ and b_i/‖a_i‖.
+  QpStatus classify_rows(const Eigen::Ref<const Eigen::VectorXd>& b);
   void load_warm_start(const Eigen::Ref<const Eigen::VectorXd>& g,
                        const Eigen::Ref<const Eigen::MatrixXd>& A,
                        const Eigen::Ref<const Eigen::VectorXd>& b);
   // d = Jᵀ a_row; returns whether a_row is independent of the active normals.
   bool project_row(const Eigen::Ref<const Eigen::MatrixXd>& A, int row);
-  void add_projected_row(int row, double lambda);
+  void add_projected_row(int row);  // after project_row(row) returned true
   void drop_active(int position);
-  // x and λ_A of the equality-constrained minimiser on the active set (λ clipped at 0).
+  // x and λ_A of the equality-constrained minimiser on the active set (λ as computed: the warm
+  // start reads its sign).
   void solve_on_active_set(const Eigen::Ref<const Eigen::VectorXd>& g,
                            const Eigen::Ref<const Eigen::VectorXd>& b);
 
@@ -83,8 +90,8 @@ class DenseQp {
   int m_;
   QpSettings settings_;
 
-  Eigen::LLT<Eigen::MatrixXd> llt_;
-  Eigen::MatrixXd J_;  // L⁻ᵀQ: columns [0, q) span the active normals, [q, n) their H-complement
+  Eigen::MatrixXd U_;  // upper Cholesky factor, H = UᵀU (U = Lᵀ)
+  Eigen::MatrixXd J_;  // L⁻ᵀQ: columns [0, q) span the active normals, [q, n) their complement
   Eigen::MatrixXd R_;  // q×q upper-triangular: Jᵀ N_A = [R; 0]
   Eigen::VectorXd x_;
   Eigen::VectorXd lambda_active_;  // multipliers of active_[0..q)
@@ -92,13 +99,15 @@ class DenseQp {
   Eigen::VectorXd d_;              // Jᵀ a_row
   Eigen::VectorXd z_;              // primal step direction
   Eigen::VectorXd r_;              // dual step direction of the active multipliers
-  Eigen::VectorXd w_;              // scratch for solve_on_active_set
-  Eigen::VectorXd Ax_;
-  Eigen::VectorXd inv_row_norm_;
+  Eigen::VectorXd w_;              // scratch: Jᵀg, or J₂v of a Householder add
+  Eigen::VectorXd Ax_;             // A x, then the scaled violations
+  Eigen::VectorXd inv_row_norm_;   // 1/‖a_i‖, 0 on skipped rows
+  Eigen::VectorXd b_scaled_;       // b_i/‖a_i‖, +∞ on skipped rows
   std::vector<RowKind> row_kind_;
   std::vector<int> active_;
   int q_ = 0;
   int iterations_ = 0;
+  bool warm_set_conflicts_ = false;
 
   Eigen::VectorXd x_solved_;
   Eigen::VectorXd lambda_solved_;
