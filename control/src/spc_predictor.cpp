@@ -32,15 +32,16 @@ SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& par
   require(params.forgetting > 0.0 && params.forgetting <= 1.0, "SpcPredictor: forgetting in (0, 1]");
   require(params.prior_floor >= 0.0 && params.ridge >= 0.0, "SpcPredictor: floors must be >= 0");
   require(params.growth_ratio_max >= 1.0, "SpcPredictor: growth_ratio_max must be >= 1");
-  W_.setZero(n_, n_ + 1);
+  W_.setZero(n_, n_ + kWorkColumns);
   R0_.setZero(n_, n_);
   xiT_.setZero(nr_, l_);
   xi_.setZero(l_, nr_);
   theta_y_.setZero(l_, p_ * l_);
-  h_work_.setZero((np_ + p_) * l_, m_);
+  theta_y_accepted_.setZero(l_, p_ * l_);
+  h_work_.setZero(np_ * l_, m_);
   markov_candidate_.setZero(np_ * l_, m_);
   markov_.setZero(np_ * l_, m_);
-  fr_.setZero((p_ + np_) * q_);
+  y_future_.setZero((np_ + 1) * l_);
   solve_work_.setZero(l_);
 }
 
@@ -70,7 +71,7 @@ void SpcPredictor::initialise_from_factor(const Eigen::Ref<const Eigen::MatrixXd
   require(R.rows() == n_ && R.cols() == n_, "SpcPredictor: factor must be factor_size() square");
   require(effective_samples > 0.0, "SpcPredictor: effective_samples must be > 0");
   W_.leftCols(n_) = R.triangularView<Eigen::Lower>();
-  W_.col(n_).setZero();
+  W_.rightCols(kWorkColumns).setZero();
   // Column signs are free (R Q = (R S)(S Q) for a diagonal S = ±1); keep the diagonal ≥ 0.
   for (int c = 0; c < n_; ++c)
     if (W_(c, c) < 0.0) W_.col(c) *= -1.0;
@@ -89,48 +90,60 @@ void SpcPredictor::set_prior_factor(const Eigen::Ref<const Eigen::MatrixXd>& R0)
 
 void SpcPredictor::build_column(const Eigen::Ref<const Eigen::VectorXd>& past_window,
                                 const Eigen::Ref<const Eigen::VectorXd>& y) {
-  auto phi = W_.col(n_);
+  auto phi = W_.col(n_ + kPhi);
   phi.head(p_ * q_) = past_window;
   if (params_.estimate_offset) phi(nr_ - 1) = 1.0;
   phi.tail(l_) = y;
 }
 
-// [scale·R | x] Ω = [R⁺ | 0]: rotation j mixes column j with x to zero x_j. R is lower
-// triangular and x_i = 0 for i < first, so rotation j only touches rows j … n−1.
-void SpcPredictor::sweep(int first, double scale) {
-  for (int j = first; j < n_; ++j) {
+// [scale·R | φ x_p x_r] Ω = [R⁺ | 0 0 0] in one pass over R: at column j, rotation j with φ,
+// then with the prior-floor column x_p (from first_prior on) and the ridge column x_r (from
+// first_ridge on). R is lower triangular and each work column is zero above its first entry,
+// so rotation j only touches rows j … n−1. Column j is final for φ once its φ rotation is done
+// (later φ rotations touch later columns only), so this is exactly the three sweeps one after
+// the other, but R is read once instead of three times.
+void SpcPredictor::sweep(double scale, int first_prior, int first_ridge) {
+  for (int j = 0; j < n_; ++j) {
     auto rows = W_.bottomRows(n_ - j);
     if (scale != 1.0) rows.col(j) *= scale;
-    const double b = W_(j, n_);
-    if (b == 0.0) continue;
-    Eigen::JacobiRotation<double> G;
-    G.makeGivens(W_(j, j), b);  // [R_jj b] G = [r 0] with r ≥ 0
-    rows.applyOnTheRight(j, n_, G);
-    W_(j, n_) = 0.0;
+    rotate_into(j, kPhi);
+    if (j >= first_prior) rotate_into(j, kPrior);
+    if (j >= first_ridge) rotate_into(j, kRidge);
   }
 }
 
-void SpcPredictor::fold_prior() {
+void SpcPredictor::rotate_into(int j, int work) {
+  const int c = n_ + work;
+  const double b = W_(j, c);
+  if (b == 0.0) return;
+  Eigen::JacobiRotation<double> G;
+  G.makeGivens(W_(j, j), b);  // [R_jj b] G = [r 0] with r ≥ 0
+  W_.bottomRows(n_ - j).applyOnTheRight(j, c, G);
+  W_(j, c) = 0.0;
+}
+
+int SpcPredictor::prepare_prior_column() {
   const int i = prior_index_;
   prior_index_ = (prior_index_ + 1) % n_;
   const double w = std::sqrt(params_.prior_floor * (1.0 - params_.forgetting) * n_);
-  if (w == 0.0) return;
-  auto x = W_.col(n_);
+  if (w == 0.0) return n_;
+  auto x = W_.col(n_ + kPrior);
   x.head(i).setZero();
   x.tail(n_ - i) = w * R0_.col(i).tail(n_ - i);
-  sweep(i, 1.0);
   ++floor_folds_;
+  return i;
 }
 
-void SpcPredictor::fold_ridge() {
+int SpcPredictor::prepare_ridge_column() {
   const int i = ridge_index_;
   ridge_index_ = (ridge_index_ + 1) % nr_;
   const double w = std::sqrt(params_.ridge * (1.0 - params_.forgetting) * nr_);
-  if (w == 0.0) return;
-  W_.col(n_).setZero();
-  W_(i, n_) = w;
-  sweep(i, 1.0);
+  if (w == 0.0) return n_;
+  auto x = W_.col(n_ + kRidge);
+  x.setZero();
+  x(i) = w;
   ++ridge_folds_;
+  return i;
 }
 
 void SpcPredictor::absorb(const Eigen::Ref<const Eigen::VectorXd>& past_window,
@@ -138,10 +151,10 @@ void SpcPredictor::absorb(const Eigen::Ref<const Eigen::VectorXd>& past_window,
   if (!initialised_) throw std::logic_error("SpcPredictor::absorb before initialise");
   require(past_window.size() == p_ * q_ && y.size() == l_, "SpcPredictor::absorb: sizes");
   build_column(past_window, y);
-  sweep(0, std::sqrt(params_.forgetting));
+  const int first_prior = params_.prior_floor > 0.0 ? prepare_prior_column() : n_;
+  const int first_ridge = params_.ridge > 0.0 ? prepare_ridge_column() : n_;
+  sweep(std::sqrt(params_.forgetting), first_prior, first_ridge);
   n_eff_ = params_.forgetting * n_eff_ + 1.0;
-  if (params_.prior_floor > 0.0) fold_prior();
-  if (params_.ridge > 0.0) fold_ridge();
 }
 
 // Ξ₀ R11 = R21 ⇔ R11ᵀ Ξ₀ᵀ = R21ᵀ: back substitution on the upper-triangular R11ᵀ, whose rows
@@ -158,8 +171,9 @@ void SpcPredictor::solve_xi() {
   }
 }
 
-// h_d = Θᵘ_d + Σ_{τ=1..p} Θʸ_τ h_{d−τ} (h_{≤0} = 0, Θᵘ_d = 0 for d > p). Storing h_d at block
-// N_p − d makes [h_{d−1}; …; h_{d−p}] one contiguous block, so each h_d is one product.
+// h_d = Θᵘ_d + Σ_{τ=1..min(d−1,p)} Θʸ_τ h_{d−τ} (Θᵘ_d = 0 for d > p). Storing h_d at block
+// N_p − d makes [h_{d−1}; …; h_{d−τmax}] one contiguous block, so each h_d is one product, over
+// the lags that are not zero (d ≤ p has only d − 1 of them).
 void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
   // Lag τ multiplies block p − τ of w_p (oldest first); Θʸ_τ are its last l columns.
   for (int tau = 1; tau <= p_; ++tau)
@@ -167,7 +181,11 @@ void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
         xiT.middleRows((p_ - tau) * q_ + m_, l_).transpose();
   for (int d = 1; d <= np_; ++d) {
     auto h = h_work_.middleRows((np_ - d) * l_, l_);
-    h.noalias() = theta_y_ * h_work_.middleRows((np_ - d + 1) * l_, p_ * l_);
+    const int lags = std::min(d - 1, p_);
+    if (lags > 0)
+      h.noalias() = theta_y_.leftCols(lags * l_) * h_work_.middleRows((np_ - d + 1) * l_, lags * l_);
+    else
+      h.setZero();
     if (d <= p_) h += xiT.middleRows((p_ - d) * q_, m_).transpose();
     markov_candidate_.middleRows((d - 1) * l_, l_) = h;
   }
@@ -210,6 +228,7 @@ bool SpcPredictor::fit(bool initial) {
     return false;
   }
   xi_ = xiT_.transpose();
+  theta_y_accepted_ = theta_y_;
   markov_ = markov_candidate_;
   return true;
 }
@@ -220,15 +239,19 @@ void SpcPredictor::predict_one(const Eigen::Ref<const Eigen::VectorXd>& past_win
   if (params_.estimate_offset) y_hat += xi_.col(nr_ - 1);
 }
 
+// ŷ_{t+r} = Σ_τ Θ_τ z_{t+r−τ}: the lags that reach back before t read the known window with the
+// whole of Ξ₀; the lags onto t … t+r−1 see u = 0 and y = y_t or an earlier prediction, so only
+// Θʸ multiplies them. Predictions are stored newest first (ŷ_{t+s} at block N_p − s), which makes
+// [ŷ_{t+r−1}; …; ŷ_{t+r−τmax}] one contiguous block.
 void SpcPredictor::free_response(const Eigen::Ref<const Eigen::VectorXd>& window,
                                  Eigen::Ref<Eigen::VectorXd> y_free) {
   require(window.size() == p_ * q_ && y_free.size() == np_ * l_, "SpcPredictor::free_response: sizes");
-  fr_.head(p_ * q_) = window;
-  fr_.tail(np_ * q_).setZero();
-  fr_.segment((p_ - 1) * q_, m_).setZero();  // u_t is a decision variable
+  y_future_.tail(l_) = window.tail(l_);  // y_t
   for (int r = 1; r <= np_; ++r) {
-    auto y_next = fr_.segment((p_ - 1 + r) * q_ + m_, l_);
-    y_next.noalias() = xi_.leftCols(p_ * q_) * fr_.segment((r - 1) * q_, p_ * q_);
+    auto y_next = y_future_.segment((np_ - r) * l_, l_);
+    const int recent = std::min(r, p_);
+    y_next.noalias() = theta_y_accepted_.leftCols(recent * l_) * y_future_.segment((np_ - r + 1) * l_, recent * l_);
+    if (r < p_) y_next.noalias() += xi_.leftCols((p_ - r) * q_) * window.segment((r - 1) * q_, (p_ - r) * q_);
     if (params_.estimate_offset) y_next += xi_.col(nr_ - 1);
     y_free.segment((r - 1) * l_, l_) = y_next;
   }

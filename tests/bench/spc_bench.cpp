@@ -1,12 +1,27 @@
 // Per-step cost of the SPC at the paper's sizes (l = 7, p = 20, N_c = 5; m = 4, 7; N_p = 20, 50),
-// by part: the eq. 17 Givens update (with the prior-floor fold), the Ξ₀ triangular solve, the
-// Markov parameters, the free response, and the whole step (QP set-up and solve included). Also
-// the recursive update against a batch Householder RQ of j = 1000 columns.
-//   build/tests/bench/spc_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// by part: the eq. 17 Givens update (with the prior-floor fold), the Ξ₀ triangular solve, Ξ₀ +
+// Markov parameters + growth guard (refit), the free response, and the whole step. Also the
+// recursive update against a batch Householder RQ of j = 1000 columns. docs/spc.md §4 has the
+// figures and the command.
+//
+// Whole step, two loads:
+//  - BM_SpcStep/m7/Np50 …: the SPC in closed loop on a stable 10-state plant (noise σ = 0.05,
+//    reference steps of ±0.5 on output 1 every 100 samples, |u| ≤ 1, |Δu| ≤ 0.1). This is the
+//    production use; only the step is timed, not the plant.
+//  - BM_SpcStepSaturated/…: the old replay load: y is replayed from an open-loop recording, so it
+//    does not respond to u. The QP then sits on 33–36 rate bounds that change every sample
+//    (≈ 75 active-set changes at m = 7): a worst case for the QP, not an operating point.
+// Counters: median_us / p90_us are per-step thread-CPU times, wall_median_us the same in wall time
+// (the shared VM inflates wall time), qp_iterations the mean active-set changes per step.
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
 #include <Eigen/QR>
+#include <algorithm>
+#include <chrono>
 #include <string>
+#include <vector>
 
 #include "control/spc.h"
 #include "../control/spc_test_plants.h"
@@ -37,10 +52,15 @@ struct Data {
   MatrixXd u, y;  // columns are samples
 };
 
-Data record(int m, int samples) {
-  test::Normal normal(5u + static_cast<unsigned>(m));
+test::InnovationPlant bench_plant(int m, test::Normal& normal) {
   test::InnovationPlant plant = test::stable_plant(10, m, kOutputs, 0.9, 0.99, normal);
   plant.noise_std = 0.05;
+  return plant;
+}
+
+// Open-loop identification data with a white input; `plant` is left at the end of it.
+Data record(test::InnovationPlant& plant, test::Normal& normal, int samples) {
+  const int m = plant.num_inputs();
   Data data{normal.matrix(m, samples), MatrixXd(kOutputs, samples)};
   for (int k = 0; k < samples; ++k) {
     const VectorXd e = plant.noise_std * normal.vector(kOutputs);
@@ -48,6 +68,12 @@ Data record(int m, int samples) {
     plant.advance(data.u.col(k), e);
   }
   return data;
+}
+
+Data record(int m, int samples) {
+  test::Normal normal(5u + static_cast<unsigned>(m));
+  test::InnovationPlant plant = bench_plant(m, normal);
+  return record(plant, normal, samples);
 }
 
 VectorXd window_at(const Data& data, int t, int m) {
@@ -71,6 +97,87 @@ struct PredictorSetup {
   SpcPredictor predictor;
   std::vector<VectorXd> windows;
 };
+
+Spc make_spc(int m, int np, const Data& identification) {
+  SpcOperatingPoint op{std::vector<double>(m, 0.0), std::vector<double>(m, 1.0),
+                       std::vector<double>(kOutputs, 0.0), std::vector<double>(kOutputs, 1.0)};
+  Spc spc(m, kOutputs, bench_params(m, np), op);
+  spc.initialise(identification.u, identification.y);
+  const VectorXd limit = VectorXd::Constant(m, 1.0), rate = VectorXd::Constant(m, 0.1);
+  spc.set_input_limits(-limit, limit, -rate, rate);
+  return spc;
+}
+
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
+
+double quantile(std::vector<double>& v, double f) {
+  const auto k = static_cast<std::ptrdiff_t>(f * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[static_cast<std::size_t>(k)];
+}
+
+// Times `step()` (which returns after one Spc::step) per iteration, in thread-CPU time.
+template <class Step>
+void time_steps(benchmark::State& state, const Spc& spc, Step step) {
+  std::vector<double> cpu_us, wall_us;
+  cpu_us.reserve(1 << 16);
+  wall_us.reserve(1 << 16);
+  long iterations = 0;
+  for (auto _ : state) {
+    const double cpu0 = thread_cpu_us();
+    const auto wall0 = std::chrono::steady_clock::now();
+    step();
+    const auto wall1 = std::chrono::steady_clock::now();
+    const double cpu = thread_cpu_us() - cpu0;
+    state.SetIterationTime(1e-6 * cpu);
+    if (cpu_us.size() < cpu_us.capacity()) {
+      cpu_us.push_back(cpu);
+      wall_us.push_back(std::chrono::duration<double, std::micro>(wall1 - wall0).count());
+    }
+    iterations += spc.report().qp_iterations;
+  }
+  state.counters["median_us"] = quantile(cpu_us, 0.5);
+  state.counters["p90_us"] = quantile(cpu_us, 0.9);
+  state.counters["wall_median_us"] = quantile(wall_us, 0.5);
+  state.counters["qp_iterations"] =
+      static_cast<double>(iterations) / static_cast<double>(state.iterations());
+}
+
+// The whole 10 Hz step in closed loop: innovation, update, refit, free response, QP set-up and
+// solve. The plant runs between the timed steps.
+void BM_SpcStep(benchmark::State& state, int m, int np) {
+  test::Normal normal(5u + static_cast<unsigned>(m));
+  test::InnovationPlant plant = bench_plant(m, normal);
+  const Data data = record(plant, normal, kColumns + kPast);
+  Spc spc = make_spc(m, np, data);
+  VectorXd r = VectorXd::Zero(kOutputs), e = VectorXd::Zero(kOutputs), u = VectorXd::Zero(m);
+  long k = 0;
+  time_steps(state, spc, [&] {
+    r(1) = (k++ / 100) % 2 == 0 ? 0.5 : -0.5;
+    e = plant.noise_std * normal.vector(kOutputs);
+    const VectorXd y = plant.output(e);
+    u = spc.step(y, r);
+    plant.advance(u, e);
+  });
+}
+
+// The replayed (non-responding) outputs: the QP's worst case, see the header.
+void BM_SpcStepSaturated(benchmark::State& state, int m, int np) {
+  const int extra = 2000;
+  const Data data = record(m, kColumns + kPast + extra);
+  Spc spc = make_spc(m, np, Data{data.u.leftCols(kColumns + kPast), data.y.leftCols(kColumns + kPast)});
+  VectorXd r = VectorXd::Zero(kOutputs);
+  r(1) = 0.5;
+  long k = 0;
+  time_steps(state, spc, [&] {
+    const int t = kColumns + kPast + static_cast<int>(k++ % extra);
+    benchmark::DoNotOptimize(spc.step(data.y.col(t), r).data());
+  });
+}
 
 void BM_SpcGivensUpdate(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0));
@@ -112,28 +219,6 @@ void BM_SpcFreeResponse(benchmark::State& state) {
   }
 }
 
-// The whole 10 Hz step: innovation, update, refit, free response, QP set-up and solve.
-void BM_SpcStep(benchmark::State& state) {
-  const int m = static_cast<int>(state.range(0)), np = static_cast<int>(state.range(1));
-  const int extra = 2000;
-  const Data data = record(m, kColumns + kPast + extra);
-  SpcOperatingPoint op{std::vector<double>(m, 0.0), std::vector<double>(m, 1.0),
-                       std::vector<double>(kOutputs, 0.0), std::vector<double>(kOutputs, 1.0)};
-  Spc spc(m, kOutputs, bench_params(m, np), op);
-  spc.initialise(data.u.leftCols(kColumns + kPast), data.y.leftCols(kColumns + kPast));
-  const VectorXd limit = VectorXd::Constant(m, 1.0), rate = VectorXd::Constant(m, 0.1);
-  spc.set_input_limits(-limit, limit, -rate, rate);
-  VectorXd r = VectorXd::Zero(kOutputs);
-  r(1) = 0.5;
-  long k = 0, iterations = 0;
-  for (auto _ : state) {
-    const int t = kColumns + kPast + static_cast<int>(k++ % extra);
-    benchmark::DoNotOptimize(spc.step(data.y.col(t), r).data());
-    iterations += spc.report().qp_iterations;
-  }
-  state.counters["qp_iterations"] = static_cast<double>(iterations) / static_cast<double>(k);
-}
-
 // Eq. 17 against recomputing the batch RQ (eq. 11) of j = 1000 columns every sample.
 void BM_SpcBatchRq(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0));
@@ -151,7 +236,7 @@ void BM_SpcBatchRq(benchmark::State& state) {
   }
 }
 
-void step_sizes(benchmark::internal::Benchmark* b) {
+void part_sizes(benchmark::internal::Benchmark* b) {
   for (int m : {4, 7})
     for (int np : {20, 50}) b->Args({m, np});
   b->ArgNames({"m", "Np"});
@@ -159,10 +244,24 @@ void step_sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_SpcGivensUpdate)->Arg(4)->Arg(7)->ArgName("m")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpcXiSolve)->Arg(4)->Arg(7)->ArgName("m")->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SpcRefit)->Apply(step_sizes)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SpcFreeResponse)->Apply(step_sizes)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SpcStep)->Apply(step_sizes)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SpcRefit)->Apply(part_sizes)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SpcFreeResponse)->Apply(part_sizes)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpcBatchRq)->Arg(4)->Arg(7)->ArgName("m")->Unit(benchmark::kMicrosecond);
+
+// Whole-step benchmarks named by size: BM_SpcStep/m7/Np50 etc.
+const bool kStepsRegistered = [] {
+  for (int m : {4, 7})
+    for (int np : {20, 50}) {
+      const std::string size = "/m" + std::to_string(m) + "/Np" + std::to_string(np);
+      benchmark::RegisterBenchmark(("BM_SpcStep" + size).c_str(), BM_SpcStep, m, np)
+          ->UseManualTime()
+          ->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("BM_SpcStepSaturated" + size).c_str(), BM_SpcStepSaturated, m, np)
+          ->UseManualTime()
+          ->Unit(benchmark::kMicrosecond);
+    }
+  return true;
+}();
 
 }  // namespace
 }  // namespace b747::control

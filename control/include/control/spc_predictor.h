@@ -83,9 +83,12 @@ class SpcPredictor {
 
  private:
   void build_column(const Eigen::Ref<const Eigen::VectorXd>& past_window, const Eigen::Ref<const Eigen::VectorXd>& y);
-  void sweep(int first, double scale);  // Givens sweep of the work column into R
-  void fold_prior();
-  void fold_ridge();
+  // Work columns of W_ after R: the data column φ, the prior-floor and the ridge column.
+  static constexpr int kPhi = 0, kPrior = 1, kRidge = 2, kWorkColumns = 3;
+  void sweep(double scale, int first_prior, int first_ridge);  // Givens sweep of the work columns
+  void rotate_into(int j, int work);  // rotation j: zero entry j of a work column into column j
+  int prepare_prior_column();  // returns the first nonzero row, or n if there is no fold
+  int prepare_ridge_column();
   void solve_xi();
   void markov_from(const Eigen::MatrixXd& xiT);
   void refresh_diag_health();
@@ -95,14 +98,15 @@ class SpcPredictor {
   SpcParams params_;
   bool initialised_ = false;
 
-  Eigen::MatrixXd W_;        // [R | φ]: n × (n+1); the last column is the Givens work column
+  Eigen::MatrixXd W_;        // [R | φ x_p x_r]: n × (n+3); the last three are Givens work columns
   Eigen::MatrixXd R0_;       // prior-floor target
   Eigen::MatrixXd xiT_;      // candidate Ξ₀ᵀ (regressor_size × l)
   Eigen::MatrixXd xi_;       // accepted Ξ₀ (l × regressor_size)
-  Eigen::MatrixXd theta_y_;  // [Θʸ_1 … Θʸ_p] of the candidate (l × p·l)
-  Eigen::MatrixXd h_work_;   // ((N_p + p)·l) × m, h_d at block N_p − d; blocks for d ≤ 0 zero
+  Eigen::MatrixXd theta_y_;           // [Θʸ_1 … Θʸ_p] of the candidate (l × p·l)
+  Eigen::MatrixXd theta_y_accepted_;  // the same of the accepted Ξ₀
+  Eigen::MatrixXd h_work_;            // (N_p·l) × m, h_d at block N_p − d
   Eigen::MatrixXd markov_candidate_, markov_;
-  Eigen::VectorXd fr_;       // free-response work: (p + N_p)·q
+  Eigen::VectorXd y_future_;  // free-response work: ŷ_{t+s} at block N_p − s, s = 0 … N_p
   Eigen::VectorXd solve_work_;  // l
 
   double n_eff_ = 0.0;
