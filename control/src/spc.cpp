@@ -276,10 +276,16 @@ void Spc::bound_moves() {
 void Spc::build_qp() {
   const int nu = nc_ * m_, lw = static_cast<int>(weighted_outputs_.size());
   build_prediction_matrix();
+  // Column by column: G_ and G_w_ are column-major.
+  for (int c = 0; c < nu; ++c)
+    for (int r = 0; r < np_; ++r)
+      for (int k = 0; k < lw; ++k) {
+        const int o = weighted_outputs_(k);
+        G_w_(r * lw + k, c) = sqrt_q_w_(o) * G_(r * l_ + o, c);
+      }
   for (int r = 0; r < np_; ++r)
     for (int k = 0; k < lw; ++k) {
       const int o = weighted_outputs_(k);
-      G_w_.row(r * lw + k) = sqrt_q_w_(o) * G_.row(r * l_ + o);
       e_w_(r * lw + k) = sqrt_q_w_(o) * (y_free_(r * l_ + o) - r_s_(r * l_ + o));
     }
   // eq. 23 in ½xᵀHx + gᵀx form; DenseQp reads the lower triangle of H.
