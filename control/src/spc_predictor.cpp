@@ -32,7 +32,7 @@ SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& par
   require(params.forgetting > 0.0 && params.forgetting <= 1.0, "SpcPredictor: forgetting in (0, 1]");
   require(params.prior_floor >= 0.0 && params.ridge >= 0.0, "SpcPredictor: floors must be >= 0");
   require(params.growth_ratio_max >= 1.0, "SpcPredictor: growth_ratio_max must be >= 1");
-  W_.setZero(n_, n_ + kWorkColumns);
+  W_.setZero(n_, n_ + 1);
   R0_.setZero(n_, n_);
   xiT_.setZero(nr_, l_);
   xi_.setZero(l_, nr_);
@@ -71,7 +71,7 @@ void SpcPredictor::initialise_from_factor(const Eigen::Ref<const Eigen::MatrixXd
   require(R.rows() == n_ && R.cols() == n_, "SpcPredictor: factor must be factor_size() square");
   require(effective_samples > 0.0, "SpcPredictor: effective_samples must be > 0");
   W_.leftCols(n_) = R.triangularView<Eigen::Lower>();
-  W_.rightCols(kWorkColumns).setZero();
+  W_.col(n_).setZero();
   // Column signs are free (R Q = (R S)(S Q) for a diagonal S = ±1); keep the diagonal ≥ 0.
   for (int c = 0; c < n_; ++c)
     if (W_(c, c) < 0.0) W_.col(c) *= -1.0;
@@ -90,60 +90,48 @@ void SpcPredictor::set_prior_factor(const Eigen::Ref<const Eigen::MatrixXd>& R0)
 
 void SpcPredictor::build_column(const Eigen::Ref<const Eigen::VectorXd>& past_window,
                                 const Eigen::Ref<const Eigen::VectorXd>& y) {
-  auto phi = W_.col(n_ + kPhi);
+  auto phi = W_.col(n_);
   phi.head(p_ * q_) = past_window;
   if (params_.estimate_offset) phi(nr_ - 1) = 1.0;
   phi.tail(l_) = y;
 }
 
-// [scale·R | φ x_p x_r] Ω = [R⁺ | 0 0 0] in one pass over R: at column j, rotation j with φ,
-// then with the prior-floor column x_p (from first_prior on) and the ridge column x_r (from
-// first_ridge on). R is lower triangular and each work column is zero above its first entry,
-// so rotation j only touches rows j … n−1. Column j is final for φ once its φ rotation is done
-// (later φ rotations touch later columns only), so this is exactly the three sweeps one after
-// the other, but R is read once instead of three times.
-void SpcPredictor::sweep(double scale, int first_prior, int first_ridge) {
-  for (int j = 0; j < n_; ++j) {
+// [scale·R | x] Ω = [R⁺ | 0]: rotation j mixes column j with x to zero x_j. R is lower
+// triangular and x_i = 0 for i < first, so rotation j only touches rows j … n−1.
+void SpcPredictor::sweep(int first, double scale) {
+  for (int j = first; j < n_; ++j) {
     auto rows = W_.bottomRows(n_ - j);
     if (scale != 1.0) rows.col(j) *= scale;
-    rotate_into(j, kPhi);
-    if (j >= first_prior) rotate_into(j, kPrior);
-    if (j >= first_ridge) rotate_into(j, kRidge);
+    const double b = W_(j, n_);
+    if (b == 0.0) continue;
+    Eigen::JacobiRotation<double> G;
+    G.makeGivens(W_(j, j), b);  // [R_jj b] G = [r 0] with r ≥ 0
+    rows.applyOnTheRight(j, n_, G);
+    W_(j, n_) = 0.0;
   }
 }
 
-void SpcPredictor::rotate_into(int j, int work) {
-  const int c = n_ + work;
-  const double b = W_(j, c);
-  if (b == 0.0) return;
-  Eigen::JacobiRotation<double> G;
-  G.makeGivens(W_(j, j), b);  // [R_jj b] G = [r 0] with r ≥ 0
-  W_.bottomRows(n_ - j).applyOnTheRight(j, c, G);
-  W_(j, c) = 0.0;
-}
-
-int SpcPredictor::prepare_prior_column() {
+void SpcPredictor::fold_prior() {
   const int i = prior_index_;
   prior_index_ = (prior_index_ + 1) % n_;
   const double w = std::sqrt(params_.prior_floor * (1.0 - params_.forgetting) * n_);
-  if (w == 0.0) return n_;
-  auto x = W_.col(n_ + kPrior);
+  if (w == 0.0) return;
+  auto x = W_.col(n_);
   x.head(i).setZero();
   x.tail(n_ - i) = w * R0_.col(i).tail(n_ - i);
+  sweep(i, 1.0);
   ++floor_folds_;
-  return i;
 }
 
-int SpcPredictor::prepare_ridge_column() {
+void SpcPredictor::fold_ridge() {
   const int i = ridge_index_;
   ridge_index_ = (ridge_index_ + 1) % nr_;
   const double w = std::sqrt(params_.ridge * (1.0 - params_.forgetting) * nr_);
-  if (w == 0.0) return n_;
-  auto x = W_.col(n_ + kRidge);
-  x.setZero();
-  x(i) = w;
+  if (w == 0.0) return;
+  W_.col(n_).setZero();
+  W_(i, n_) = w;
+  sweep(i, 1.0);
   ++ridge_folds_;
-  return i;
 }
 
 void SpcPredictor::absorb(const Eigen::Ref<const Eigen::VectorXd>& past_window,
@@ -151,10 +139,10 @@ void SpcPredictor::absorb(const Eigen::Ref<const Eigen::VectorXd>& past_window,
   if (!initialised_) throw std::logic_error("SpcPredictor::absorb before initialise");
   require(past_window.size() == p_ * q_ && y.size() == l_, "SpcPredictor::absorb: sizes");
   build_column(past_window, y);
-  const int first_prior = params_.prior_floor > 0.0 ? prepare_prior_column() : n_;
-  const int first_ridge = params_.ridge > 0.0 ? prepare_ridge_column() : n_;
-  sweep(std::sqrt(params_.forgetting), first_prior, first_ridge);
+  sweep(0, std::sqrt(params_.forgetting));
   n_eff_ = params_.forgetting * n_eff_ + 1.0;
+  if (params_.prior_floor > 0.0) fold_prior();
+  if (params_.ridge > 0.0) fold_ridge();
 }
 
 // Ξ₀ R11 = R21 ⇔ R11ᵀ Ξ₀ᵀ = R21ᵀ: back substitution on the upper-triangular R11ᵀ, whose rows

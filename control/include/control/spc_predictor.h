@@ -83,12 +83,9 @@ class SpcPredictor {
 
  private:
   void build_column(const Eigen::Ref<const Eigen::VectorXd>& past_window, const Eigen::Ref<const Eigen::VectorXd>& y);
-  // Work columns of W_ after R: the data column φ, the prior-floor and the ridge column.
-  static constexpr int kPhi = 0, kPrior = 1, kRidge = 2, kWorkColumns = 3;
-  void sweep(double scale, int first_prior, int first_ridge);  // Givens sweep of the work columns
-  void rotate_into(int j, int work);  // rotation j: zero entry j of a work column into column j
-  int prepare_prior_column();  // returns the first nonzero row, or n if there is no fold
-  int prepare_ridge_column();
+  void sweep(int first, double scale);  // Givens sweep of the work column into R
+  void fold_prior();
+  void fold_ridge();
   void solve_xi();
   void markov_from(const Eigen::MatrixXd& xiT);
   void refresh_diag_health();
@@ -98,7 +95,7 @@ class SpcPredictor {
   SpcParams params_;
   bool initialised_ = false;
 
-  Eigen::MatrixXd W_;        // [R | φ x_p x_r]: n × (n+3); the last three are Givens work columns
+  Eigen::MatrixXd W_;        // [R | φ]: n × (n+1); the last column is the Givens work column
   Eigen::MatrixXd R0_;       // prior-floor target
   Eigen::MatrixXd xiT_;      // candidate Ξ₀ᵀ (regressor_size × l)
   Eigen::MatrixXd xi_;       // accepted Ξ₀ (l × regressor_size)
