@@ -37,10 +37,11 @@ SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& par
   xiT_.setZero(nr_, l_);
   xi_.setZero(l_, nr_);
   theta_y_.setZero(l_, p_ * l_);
-  h_work_.setZero((np_ + p_) * l_, m_);
+  theta_y_accepted_.setZero(l_, p_ * l_);
+  h_work_.setZero(np_ * l_, m_);
   markov_candidate_.setZero(np_ * l_, m_);
   markov_.setZero(np_ * l_, m_);
-  fr_.setZero((p_ + np_) * q_);
+  y_future_.setZero((np_ + 1) * l_);
   solve_work_.setZero(l_);
 }
 
@@ -158,8 +159,9 @@ void SpcPredictor::solve_xi() {
   }
 }
 
-// h_d = Θᵘ_d + Σ_{τ=1..p} Θʸ_τ h_{d−τ} (h_{≤0} = 0, Θᵘ_d = 0 for d > p). Storing h_d at block
-// N_p − d makes [h_{d−1}; …; h_{d−p}] one contiguous block, so each h_d is one product.
+// h_d = Θᵘ_d + Σ_{τ=1..min(d−1,p)} Θʸ_τ h_{d−τ} (Θᵘ_d = 0 for d > p). Storing h_d at block
+// N_p − d makes [h_{d−1}; …; h_{d−τmax}] one contiguous block, so each h_d is one product, over
+// the lags that are not zero (d ≤ p has only d − 1 of them).
 void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
   // Lag τ multiplies block p − τ of w_p (oldest first); Θʸ_τ are its last l columns.
   for (int tau = 1; tau <= p_; ++tau)
@@ -167,7 +169,11 @@ void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
         xiT.middleRows((p_ - tau) * q_ + m_, l_).transpose();
   for (int d = 1; d <= np_; ++d) {
     auto h = h_work_.middleRows((np_ - d) * l_, l_);
-    h.noalias() = theta_y_ * h_work_.middleRows((np_ - d + 1) * l_, p_ * l_);
+    const int lags = std::min(d - 1, p_);
+    if (lags > 0)
+      h.noalias() = theta_y_.leftCols(lags * l_) * h_work_.middleRows((np_ - d + 1) * l_, lags * l_);
+    else
+      h.setZero();
     if (d <= p_) h += xiT.middleRows((p_ - d) * q_, m_).transpose();
     markov_candidate_.middleRows((d - 1) * l_, l_) = h;
   }
@@ -210,6 +216,7 @@ bool SpcPredictor::fit(bool initial) {
     return false;
   }
   xi_ = xiT_.transpose();
+  theta_y_accepted_ = theta_y_;
   markov_ = markov_candidate_;
   return true;
 }
@@ -220,15 +227,19 @@ void SpcPredictor::predict_one(const Eigen::Ref<const Eigen::VectorXd>& past_win
   if (params_.estimate_offset) y_hat += xi_.col(nr_ - 1);
 }
 
+// ŷ_{t+r} = Σ_τ Θ_τ z_{t+r−τ}: the lags that reach back before t read the known window with the
+// whole of Ξ₀; the lags onto t … t+r−1 see u = 0 and y = y_t or an earlier prediction, so only
+// Θʸ multiplies them. Predictions are stored newest first (ŷ_{t+s} at block N_p − s), which makes
+// [ŷ_{t+r−1}; …; ŷ_{t+r−τmax}] one contiguous block.
 void SpcPredictor::free_response(const Eigen::Ref<const Eigen::VectorXd>& window,
                                  Eigen::Ref<Eigen::VectorXd> y_free) {
   require(window.size() == p_ * q_ && y_free.size() == np_ * l_, "SpcPredictor::free_response: sizes");
-  fr_.head(p_ * q_) = window;
-  fr_.tail(np_ * q_).setZero();
-  fr_.segment((p_ - 1) * q_, m_).setZero();  // u_t is a decision variable
+  y_future_.tail(l_) = window.tail(l_);  // y_t
   for (int r = 1; r <= np_; ++r) {
-    auto y_next = fr_.segment((p_ - 1 + r) * q_ + m_, l_);
-    y_next.noalias() = xi_.leftCols(p_ * q_) * fr_.segment((r - 1) * q_, p_ * q_);
+    auto y_next = y_future_.segment((np_ - r) * l_, l_);
+    const int recent = std::min(r, p_);
+    y_next.noalias() = theta_y_accepted_.leftCols(recent * l_) * y_future_.segment((np_ - r + 1) * l_, recent * l_);
+    if (r < p_) y_next.noalias() += xi_.leftCols((p_ - r) * q_) * window.segment((r - 1) * q_, (p_ - r) * q_);
     if (params_.estimate_offset) y_next += xi_.col(nr_ - 1);
     y_free.segment((r - 1) * l_, l_) = y_next;
   }

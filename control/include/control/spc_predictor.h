@@ -99,10 +99,11 @@ class SpcPredictor {
   Eigen::MatrixXd R0_;       // prior-floor target
   Eigen::MatrixXd xiT_;      // candidate Ξ₀ᵀ (regressor_size × l)
   Eigen::MatrixXd xi_;       // accepted Ξ₀ (l × regressor_size)
-  Eigen::MatrixXd theta_y_;  // [Θʸ_1 … Θʸ_p] of the candidate (l × p·l)
-  Eigen::MatrixXd h_work_;   // ((N_p + p)·l) × m, h_d at block N_p − d; blocks for d ≤ 0 zero
+  Eigen::MatrixXd theta_y_;           // [Θʸ_1 … Θʸ_p] of the candidate (l × p·l)
+  Eigen::MatrixXd theta_y_accepted_;  // the same of the accepted Ξ₀
+  Eigen::MatrixXd h_work_;            // (N_p·l) × m, h_d at block N_p − d
   Eigen::MatrixXd markov_candidate_, markov_;
-  Eigen::VectorXd fr_;       // free-response work: (p + N_p)·q
+  Eigen::VectorXd y_future_;  // free-response work: ŷ_{t+s} at block N_p − s, s = 0 … N_p
   Eigen::VectorXd solve_work_;  // l
 
   double n_eff_ = 0.0;
