@@ -9,6 +9,7 @@ function(b747_tests lib)
   endif()
   add_executable(${lib}_tests ${srcs})
   target_link_libraries(${lib}_tests PRIVATE b747_${lib} GTest::gtest_main b747_options)
+  target_include_directories(${lib}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   target_compile_definitions(${lib}_tests PRIVATE
     B747SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" B747SIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${lib}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -8,6 +8,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -44,10 +45,19 @@ int rhs_trampoline(sunrealtype t, N_Vector x, N_Vector xdot, void* user_data) {
 // CVODE prints its own errors by default; ours are raised as exceptions with the same facts.
 void silent_error_handler(int, const char*, const char*, char*, void*) {}
 
+// CVodeGetReturnFlagName returns a string it allocated with malloc; the caller frees it.
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  if (!name) return "flag " + std::to_string(flag);
+  std::string copy(name);
+  std::free(name);
+  return copy;
+}
+
 void check(int flag, const char* call, double t_s) {
   if (flag >= 0) return;
   std::ostringstream msg;
-  msg << "CVODE " << call << " failed at t = " << t_s << " s: " << CVodeGetReturnFlagName(flag);
+  msg << "CVODE " << call << " failed at t = " << t_s << " s: " << flag_name(flag);
   throw IntegrationError(msg.str(), t_s);
 }
 
@@ -69,6 +79,8 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& se
   s_->x = check_ptr(N_VNew_Serial(n_, s_->context), "the state vector");
   std::memcpy(N_VGetArrayPointer(s_->x), x0, sizeof(double) * static_cast<std::size_t>(n_));
 
+  if (settings.method != IntegrationMethod::bdf && settings.method != IntegrationMethod::adams)
+    throw std::invalid_argument("CvodeIntegrator: CVODE offers bdf and adams only");
   const bool bdf = settings.method == IntegrationMethod::bdf;
   s_->cvode = check_ptr(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, s_->context), "the CVODE memory");
   check(CVodeSetErrHandlerFn(s_->cvode, silent_error_handler, nullptr), "CVodeSetErrHandlerFn", t0_s);
@@ -103,7 +115,7 @@ const double* CvodeIntegrator::advance_to(double t_s) {
   const int flag = CVode(s_->cvode, t_s, s_->x, &t_reached, CV_NORMAL);
   if (flag < 0) {
     std::ostringstream msg;
-    msg << "CVODE failed at t = " << t_reached << " s: " << CVodeGetReturnFlagName(flag);
+    msg << "CVODE failed at t = " << t_reached << " s: " << flag_name(flag);
     if (flag == CV_RHSFUNC_FAIL || flag == CV_REPTD_RHSFUNC_ERR || flag == CV_UNREC_RHSFUNC_ERR ||
         flag == CV_FIRST_RHSFUNC_ERR)
       msg << " (" << system_.failure_reason() << ")";

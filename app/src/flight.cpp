@@ -29,7 +29,7 @@ struct Flight::Parts {
   Parts(const aircraft::Model& model, const aircraft::Data& data, const FlightSetup& setup,
         const aircraft::TrimResult& trim)
       : plant(model, data),
-        integrator(plant, setup.integrator, 0.0, trim.x.data()),
+        integrator(make_integrator(plant, setup.integrator, 0.0, trim.x.data())),
         turbulence(setup.turbulence, model.span_m, kTick_s, setup.seed),
         wind(setup.wind),
         sensors(setup.sensors, setup.seed),
@@ -40,7 +40,7 @@ struct Flight::Parts {
   }
 
   PlantSystem plant;
-  CvodeIntegrator integrator;
+  std::unique_ptr<Integrator> integrator;
   aircraft::DrydenTurbulence turbulence;
   aircraft::SteadyWind wind;
   aircraft::SensorModel sensors;
@@ -103,11 +103,11 @@ void Flight::add_stages() {
 }
 
 LoopEnd Flight::run(double duration_s, const std::atomic<bool>* stop) {
-  return parts_->loop.run(parts_->integrator, tick_of(duration_s), stop);
+  return parts_->loop.run(*parts_->integrator, tick_of(duration_s), stop);
 }
 
 double Flight::end_time_s() const { return static_cast<double>(std::max<std::int64_t>(parts_->loop.last_tick(), 0)) * kTick_s; }
 
-IntegratorStats Flight::integrator_stats() const { return parts_->integrator.stats(); }
+IntegratorStats Flight::integrator_stats() const { return parts_->integrator->stats(); }
 
 }  // namespace b747::app

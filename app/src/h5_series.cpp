@@ -1,5 +1,11 @@
 #include "h5_series.h"
 
+#include <bit>
+#include <cstdint>
+#include <span>
+
+#include "chunk_codec.h"
+
 namespace b747::app::h5 {
 namespace {
 
@@ -21,6 +27,15 @@ hid_t memory_type(Element element, hid_t string_type) {
   return H5I_INVALID_HID;
 }
 
+std::size_t element_size(Element element) {
+  switch (element) {
+    case Element::float64: return sizeof(double);
+    case Element::int32: return sizeof(std::int32_t);
+    case Element::utf8_string: return sizeof(const char*);
+  }
+  return 0;
+}
+
 }  // namespace
 
 bool deflate_available() {
@@ -35,7 +50,7 @@ bool deflate_available() {
 
 Series::Series(hid_t parent, std::string path, std::string_view name, Element element,
                const void* fill, std::size_t chunk_samples, int deflate_level)
-    : path_(std::move(path)) {
+    : path_(std::move(path)), element_size_(element_size(element)), chunk_samples_(chunk_samples) {
   if (element == Element::utf8_string) string_type_ = vlen_utf8_string();
   memory_type_ = memory_type(element, string_type_.get());
 
@@ -80,6 +95,26 @@ void Series::append(const void* data, std::size_t n) {
   check(H5Dwrite(dataset_.get(), memory_type_, memory_space.get(), file_space.get(), H5P_DEFAULT,
                  data),
         "write", path_);
+  size_ = new_size;
+}
+
+// The chunk's bytes go to the file as they are in memory: the file types are little-endian.
+static_assert(std::endian::native == std::endian::little);
+
+void Series::append_chunk(const void* chunk, std::size_t n, ChunkCodec* codec) {
+  if (n == 0) return;
+  if (n > chunk_samples_ || size_ % chunk_samples_ != 0 || string_type_.valid())
+    fail("direct chunk write (not one aligned numeric chunk)", path_);
+  const hsize_t new_size = size_ + n;
+  check(H5Dset_extent(dataset_.get(), &new_size), "set extent", path_);
+  const hsize_t offset = size_;
+  const std::size_t raw_bytes = chunk_samples_ * element_size_;
+  const std::span<const unsigned char> bytes =
+      codec ? codec->encode(chunk, chunk_samples_, element_size_)
+            : std::span<const unsigned char>(static_cast<const unsigned char*>(chunk), raw_bytes);
+  // filter mask 0: every filter of the dataset's pipeline was applied
+  check(H5Dwrite_chunk(dataset_.get(), H5P_DEFAULT, 0, &offset, bytes.size(), bytes.data()),
+        "write chunk", path_);
   size_ = new_size;
 }
 

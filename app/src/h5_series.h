@@ -9,6 +9,8 @@
 
 namespace b747::app::h5 {
 
+class ChunkCodec;
+
 enum class Element { float64, int32, utf8_string };
 
 class Series {
@@ -21,6 +23,13 @@ class Series {
   // int32_t, or const char* for strings).
   void append(const void* data, std::size_t n);
 
+  // Extends the dataset by n <= chunk_samples elements and writes the whole chunk that holds
+  // them, bypassing HDF5's filter pipeline (H5Dwrite_chunk): `chunk` holds chunk_samples
+  // numeric elements, the first n new and the rest fill values; `codec` encodes it as the
+  // dataset's shuffle + deflate pipeline would, or is null for a dataset without filters.
+  // Only at a chunk boundary (size() a multiple of chunk_samples).
+  void append_chunk(const void* chunk, std::size_t n, ChunkCodec* codec);
+
   hid_t id() const { return dataset_.get(); }
   const std::string& path() const { return path_; }
   std::size_t size() const { return size_; }
@@ -30,6 +39,8 @@ class Series {
   std::string path_;
   Datatype string_type_;  // kept for string series: the memory type must outlive the writes
   hid_t memory_type_;
+  std::size_t element_size_;  // bytes of one numeric element in memory and in the file
+  std::size_t chunk_samples_;
   Dataset dataset_;
   std::size_t size_ = 0;
 };

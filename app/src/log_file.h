@@ -1,11 +1,13 @@
 // The HDF5 objects behind RunLog and LogGroup, kept out of the public header.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app/run_log.h"
+#include "chunk_codec.h"
 #include "h5_handle.h"
 #include "h5_series.h"
 
@@ -22,6 +24,7 @@ struct LogFile {
   std::string file_path;  // for error messages
   LogOptions options;
   h5::File file;
+  std::unique_ptr<h5::ChunkCodec> codec;  // shared by every dataset; null without deflate
   std::optional<EventDatasets> events;
 };
 

@@ -89,11 +89,12 @@ IntChannel LogGroup::add_int(std::string_view name, std::string_view units,
 void LogGroup::flush_block() {
   if (rows_ == 0) return;
   if (!datasets_) throw LogError("log is closed: cannot write " + path_);
+  // Each channel's buffer is one whole chunk whose unset tail already holds the fill value.
   for (std::size_t i = 0; i < datasets_->values.size(); ++i) {
-    datasets_->values[i].append(&values_[i * stride_], rows_);
+    datasets_->values[i].append_chunk(&values_[i * stride_], rows_, file_.codec.get());
   }
   for (std::size_t i = 0; i < datasets_->int_values.size(); ++i) {
-    datasets_->int_values[i].append(&int_values_[i * stride_], rows_);
+    datasets_->int_values[i].append_chunk(&int_values_[i * stride_], rows_, file_.codec.get());
   }
   // Unset values of the next block must read as missing, not as this block's values.
   std::fill(values_.begin(), values_.end(), kMissingValue);

@@ -69,6 +69,10 @@ RunLog::RunLog(const std::filesystem::path& path, LogOptions options)
   if (options.deflate_level > 0 && !h5::deflate_available()) {
     throw LogError("this HDF5 library cannot write deflate+shuffle; use deflate_level 0");
   }
+  if (options.deflate_level > 0) {
+    file_->codec = std::make_unique<h5::ChunkCodec>(options.block_samples * sizeof(double),
+                                                    options.deflate_level);
+  }
   file_->file = create_file(file_->file_path);
   const hid_t root = file_->file.get();
   h5::write_attribute(root, "/", "version", version());

@@ -18,7 +18,7 @@ void TickLoop::replace_state(const double* x) {
   discontinuity_ = true;
 }
 
-LoopEnd TickLoop::run(CvodeIntegrator& integrator, std::int64_t n_ticks, const std::atomic<bool>* stop) {
+LoopEnd TickLoop::run(Integrator& integrator, std::int64_t n_ticks, const std::atomic<bool>* stop) {
   for (std::int64_t k = 0; k < n_ticks; ++k) {
     last_tick_ = k;
     if (stop && stop->load(std::memory_order_relaxed)) return LoopEnd::interrupted;

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -257,6 +259,67 @@ TEST(RunLog, RoundTripAcrossBlockFlushes) {
   EXPECT_EQ(r.doubles("/events/time_s"), std::vector<double>{5.0});
   EXPECT_EQ(r.strings("/events/kind"), std::vector<std::string>{"fault_injected"});
   EXPECT_EQ(r.strings("/events/text"), std::vector<std::string>{"stabilizer runaway — 2°/s"});
+}
+
+// The log encodes its chunks itself (shuffle, then deflate with incompressible byte planes
+// stored); HDF5's own filter pipeline decodes them here. Full-entropy doubles (every byte
+// plane stored), a constant (every plane compressed) and a smooth signal (both kinds), an
+// int32 channel, a partial last block, at every kind of level.
+TEST(RunLog, SelfEncodedChunksDecodeBitExactlyThroughHdf5) {
+  constexpr std::size_t kSmallBlock = 512, kSamples = 1300;
+  for (const int level : {0, 1, 6}) {
+    const auto path = test_file("log_codec_" + std::to_string(level) + ".h5");
+    std::mt19937_64 bits(17u + static_cast<unsigned>(level));
+    std::vector<std::uint64_t> noise(kSamples);
+    std::vector<std::int32_t> ints(kSamples);
+    for (std::size_t k = 0; k < kSamples; ++k) {
+      noise[k] = bits();
+      ints[k] = static_cast<std::int32_t>(bits() >> 33) - (1 << 30);
+    }
+    auto smooth = [](std::size_t k) { return 250.0 + 3.0 * std::sin(0.01 * static_cast<double>(k)); };
+    {
+      RunLog log(path, LogOptions{.block_samples = kSmallBlock, .deflate_level = level});
+      LogGroup& g = log.group("/g", 100.0);
+      const Channel noisy = g.add("noise", "1");
+      const Channel constant = g.add("constant", "m");
+      const Channel wave = g.add("smooth", "m");
+      const IntChannel counts = g.add_int("ints", "1");
+      for (std::size_t k = 0; k < kSamples; ++k) {
+        g.begin_sample(static_cast<double>(k));
+        g.set(noisy, std::bit_cast<double>(noise[k]));
+        g.set(constant, 980.0);
+        g.set(wave, smooth(k));
+        g.set(counts, ints[k]);
+      }
+      log.close(RunStatus::completed, "codec");
+    }
+    Reader r(path);
+    const std::vector<double> noisy = r.doubles("/g/noise");
+    const std::vector<double> constant = r.doubles("/g/constant");
+    const std::vector<double> wave = r.doubles("/g/smooth");
+    const std::vector<std::int32_t> counts = r.ints("/g/ints");
+    ASSERT_EQ(noisy.size(), kSamples);
+    ASSERT_EQ(counts.size(), kSamples);
+    for (std::size_t k = 0; k < kSamples; ++k) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(noisy[k]), noise[k]) << "level " << level << " sample " << k;
+      ASSERT_EQ(constant[k], 980.0) << k;
+      ASSERT_EQ(wave[k], smooth(k)) << k;
+      ASSERT_EQ(counts[k], ints[k]) << k;
+    }
+    // Three chunks of 512 doubles each in the file (the partial one is stored whole).
+    auto stored_bytes = [&](const char* dataset) {
+      Id d(H5Dopen2(r.file(), dataset, H5P_DEFAULT));
+      return static_cast<double>(H5Dget_storage_size(d));
+    };
+    const double raw = 3.0 * kSmallBlock * sizeof(double);
+    if (level == 0) {
+      EXPECT_EQ(stored_bytes("/g/constant"), raw);
+    } else {
+      EXPECT_LT(stored_bytes("/g/constant"), 0.02 * raw) << level;
+      EXPECT_LT(stored_bytes("/g/smooth"), 0.8 * raw) << level;
+      EXPECT_LT(stored_bytes("/g/noise"), 1.01 * raw) << level;  // stored, a few header bytes
+    }
+  }
 }
 
 TEST(RunLog, StatusIsTheLastRootAttributeWritten) {

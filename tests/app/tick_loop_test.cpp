@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "app/cvode_integrator.h"
+
 namespace b747::app {
 namespace {
 
@@ -57,7 +59,8 @@ TEST_P(TickLoopMethods, IntegratesAnalyticSolutionAcrossTicks) {
   settings.method = GetParam();
   settings.relative_tol = 1e-10;
   settings.absolute_tol = 1e-12;
-  CvodeIntegrator integrator(sys, settings, 0.0, x0);
+  const auto integrator_owner = make_integrator(sys, settings, 0.0, x0);
+  Integrator& integrator = *integrator_owner;
   TickLoop loop(0.01);
   double worst = 0.0;
   loop.add_stage("check", 1, [&](const Tick& tick) {
@@ -70,13 +73,13 @@ TEST_P(TickLoopMethods, IntegratesAnalyticSolutionAcrossTicks) {
   EXPECT_GT(worst, 0.0);  // a real integration, not a lookup
 }
 
-INSTANTIATE_TEST_SUITE_P(Cvode, TickLoopMethods,
-                         ::testing::Values(IntegrationMethod::bdf, IntegrationMethod::adams));
-
-TEST(TickLoop, TenHertzZeroOrderHoldIsExactAndReinitialised) {
+TEST_P(TickLoopMethods, TenHertzZeroOrderHoldIsExactAndReinitialised) {
   HeldIntegrator sys;
   const double x0[1] = {0.0};
-  CvodeIntegrator integrator(sys, IntegratorSettings{}, 0.0, x0);
+  IntegratorSettings settings;
+  settings.method = GetParam();
+  const auto integrator_owner = make_integrator(sys, settings, 0.0, x0);
+  Integrator& integrator = *integrator_owner;
   TickLoop loop(0.01);
   double expected = 0.0;
   int checks = 0;
@@ -141,10 +144,13 @@ TEST(TickLoop, StopFlagEndsBetweenTicks) {
   EXPECT_DOUBLE_EQ(integrator.time_s(), 0.42);
 }
 
-TEST(TickLoop, UnrecoverableRightHandSideFailureNamesTheReason) {
+TEST_P(TickLoopMethods, UnrecoverableRightHandSideFailureNamesTheReason) {
   FailingSystem sys;
   const double x0[1] = {0.0};
-  CvodeIntegrator integrator(sys, IntegratorSettings{}, 0.0, x0);
+  IntegratorSettings settings;
+  settings.method = GetParam();
+  const auto integrator_owner = make_integrator(sys, settings, 0.0, x0);
+  Integrator& integrator = *integrator_owner;
   TickLoop loop(0.01);
   try {
     loop.run(integrator, 100, nullptr);
@@ -156,14 +162,21 @@ TEST(TickLoop, UnrecoverableRightHandSideFailureNamesTheReason) {
   }
 }
 
-TEST(TickLoop, PersistentRecoverableFailureAlsoEndsTheRun) {
+TEST_P(TickLoopMethods, PersistentRecoverableFailureAlsoEndsTheRun) {
   FailingSystem sys;
-  sys.code = 1;  // CVODE retries with smaller steps, then gives up
+  sys.code = 1;  // the integrator retries with smaller steps, then gives up
   const double x0[1] = {0.0};
-  CvodeIntegrator integrator(sys, IntegratorSettings{}, 0.0, x0);
+  IntegratorSettings settings;
+  settings.method = GetParam();
+  const auto integrator_owner = make_integrator(sys, settings, 0.0, x0);
+  Integrator& integrator = *integrator_owner;
   TickLoop loop(0.01);
   EXPECT_THROW(loop.run(integrator, 100, nullptr), IntegrationError);
 }
+
+INSTANTIATE_TEST_SUITE_P(AllMethods, TickLoopMethods,
+                         ::testing::Values(IntegrationMethod::bdf, IntegrationMethod::adams,
+                                           IntegrationMethod::dopri5));
 
 TEST(TickLoop, ReplacedStateIsWhereIntegrationContinues) {
   HeldIntegrator sys;

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
 #include <string>
 
@@ -13,7 +14,9 @@
 #include "aircraft/plant.h"
 #include "aircraft/trim.h"
 #include "app/config_reader.h"
-#include "app/cvode_integrator.h"
+#include "app/config_writer.h"
+#include "app/integrator.h"
+#include "app/run.h"
 
 // Every heap allocation of this executable is counted: the derivatives must make none.
 namespace {
@@ -123,19 +126,21 @@ class PlantSystem : public app::OdeSystem {
   Status last_ = Status::ok;
 };
 
-// For orientation only (the lead's loop benchmark measures the app's run): 300 s at 100 Hz with
-// BDF (arg 1 = 0) or Adams with fixed-point iteration (arg 1 = 1) at relative tolerance 10^-arg 0,
-// the same elevator doublet, re-initialised when it steps.
-void BM_OpenLoop300sCvode(benchmark::State& state) {
+// The plant alone, no turbulence: 300 s at 100 Hz with BDF (arg 1 = 0), Adams with fixed-point
+// iteration (1) or Dormand–Prince 5(4) (2) at relative tolerance 10^-arg 0, the same elevator
+// doublet, re-initialised when it steps (BM_OpenLoopFlight300s below is the whole run).
+void BM_OpenLoop300sIntegrator(benchmark::State& state) {
   const Data d = make_data(model());
   app::IntegratorSettings settings;
   settings.relative_tol = std::pow(10.0, -static_cast<double>(state.range(0)));
   settings.absolute_tol = 1e-8;
-  settings.method = state.range(1) ? app::IntegrationMethod::adams : app::IntegrationMethod::bdf;
+  constexpr app::IntegrationMethod kMethods[] = {
+      app::IntegrationMethod::bdf, app::IntegrationMethod::adams, app::IntegrationMethod::dopri5};
+  settings.method = kMethods[state.range(1)];
   long rhs = 0;
   for (auto _ : state) {
     PlantSystem plant(model(), d, trimmed().u);
-    app::CvodeIntegrator cvode(plant, settings, 0.0, trimmed().x.data());
+    const auto integrator = app::make_integrator(plant, settings, 0.0, trimmed().x.data());
     double held = 0.0;
     for (int n = 0; n < 30000; ++n) {
       const double t = n * 0.01;
@@ -145,18 +150,46 @@ void BM_OpenLoop300sCvode(benchmark::State& state) {
         for (Control e : {Control::right_inner_elevator, Control::left_inner_elevator,
                           Control::right_outer_elevator, Control::left_outer_elevator})
           plant.commands()[e] = trimmed().u[e] + de;
-        cvode.reinit(t, cvode.state());
+        integrator->reinit(t, integrator->state());
       }
-      cvode.advance_to(t + 0.01);
+      integrator->advance_to(t + 0.01);
     }
-    rhs = cvode.stats().rhs_evaluations;
-    benchmark::DoNotOptimize(cvode.state());
+    rhs = integrator->stats().rhs_evaluations;
+    benchmark::DoNotOptimize(integrator->state());
   }
   state.counters["rhs_per_run"] = static_cast<double>(rhs);
   state.counters["real_time_factor"] =
       benchmark::Counter(300.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_OpenLoop300sCvode)->Args({6, 0})->Args({8, 0})->Args({6, 1})->Args({8, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OpenLoop300sIntegrator)
+    ->ArgNames({"rtol_exp", "method"})
+    ->ArgsProduct({{6, 8}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond);
+
+// Issue 3's figure: the whole 300 s open-loop run of scenarios/nominal.yaml (light Dryden
+// turbulence, Table 2 sensor noise, the HDF5 log), as `b747sim scenarios/nominal.yaml
+// --set controller.kind=open_loop` flies it (trim and log creation included), with the
+// scenario's integrator (Adams, rtol 1e-6; arg 0 = 1) or Dormand–Prince at the same tolerances
+// (arg 0 = 2).
+void BM_OpenLoopFlight300s(benchmark::State& state) {
+  const std::string method = state.range(0) == 2 ? "dopri5" : "adams";
+  const app::Scenario scenario = app::load_config<app::Scenario>(
+      std::string(B747SIM_SOURCE_DIR) + "/scenarios/nominal.yaml",
+      {"controller.kind=open_loop", "integrator.method=" + method});
+  app::RunOptions options;
+  options.log_path = (std::filesystem::temp_directory_path() / "b747sim_plant_bench.h5").string();
+  options.resolved_yaml = app::to_yaml(scenario);
+  options.seed = scenario.seed;
+  app::RunSummary run;
+  for (auto _ : state) run = app::fly(scenario, options);
+  std::filesystem::remove(options.log_path);
+  if (run.status != app::RunStatus::completed) state.SkipWithError(run.message.c_str());
+  state.counters["rhs_per_tick"] = static_cast<double>(run.integrator.rhs_evaluations) / 30000.0;
+  state.counters["steps_per_tick"] = static_cast<double>(run.integrator.steps) / 30000.0;
+  state.counters["real_time_factor"] =
+      benchmark::Counter(300.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OpenLoopFlight300s)->ArgName("method")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_Trim(benchmark::State& state) {
   const Data d = make_data(model());

@@ -1,5 +1,6 @@
 // The simulated aircraft of one run and the loop that flies it: plant, servos and engines
-// (CVODE), faults, Dryden turbulence and wind, Table 2 sensors, and a FlightController at 10 Hz.
+// (CVODE or Dormand–Prince, integrator.h), faults, Dryden turbulence and wind, Table 2
+// sensors, and a FlightController at 10 Hz.
 // The tick order is the one of docs/architecture.md:
 //   sensors → controller (10 Hz) → faults → turbulence → recorder → integrate to t_{k+1}.
 #pragma once
@@ -15,7 +16,7 @@
 #include "aircraft/sensors.h"
 #include "aircraft/trim.h"
 #include "aircraft/wind.h"
-#include "app/cvode_integrator.h"
+#include "app/integrator.h"
 #include "app/flight_controller.h"
 #include "app/references.h"
 #include "app/tick_loop.h"

@@ -5,7 +5,7 @@
 //      (the 747 run adds: sensors → classifier → outer loop → inner loop → actuator commands
 //      → faults → log);
 //   2. if a stage marked a discontinuity (new held inputs, a fault onset, a state jump),
-//      CVODE is re-initialised at t_k;
+//      the integrator is re-initialised at t_k;
 //   3. the plant is integrated from t_k to t_{k+1} with t_{k+1} as a stop time.
 //
 // So the record a stage logs at t_k holds x(t_k) and the inputs applied on [t_k, t_{k+1}).
@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cvode_integrator.h"
+#include "app/integrator.h"
 
 namespace b747::app {
 
@@ -43,7 +43,7 @@ class TickLoop {
   // Runs ticks 0 .. n_ticks-1 (ending at t = n_ticks · tick_s). Stops early, between ticks, when
   // *stop becomes true. Integration failures propagate as IntegrationError; the tick at which
   // that happened is last_tick().
-  LoopEnd run(CvodeIntegrator& integrator, std::int64_t n_ticks, const std::atomic<bool>* stop);
+  LoopEnd run(Integrator& integrator, std::int64_t n_ticks, const std::atomic<bool>* stop);
 
   double tick_s() const { return tick_s_; }
   std::int64_t last_tick() const { return last_tick_; }
