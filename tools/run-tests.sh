@@ -6,9 +6,5 @@ tools/build.sh release
 ctest --test-dir build/release --output-on-failure --parallel "$(nproc)"
 if [ "${B747SIM_SKIP_ASAN:-0}" != 1 ]; then
   tools/build.sh asan
-  # Known, open: under ASan the malloc-hook self-checks and the two CVODE-failure loop tests
-  # fail (they pass in Release); excluded here until fixed, listed in the session note.
-  ctest --test-dir build/asan --output-on-failure --parallel "$(nproc)" -L unit \
-    -E 'CounterSeesMallocNewAndEigen|TickLoop.UnrecoverableRightHandSideFailureNamesTheReason|TickLoop.PersistentRecoverableFailureAlsoEndsTheRun'
-
+  ctest --test-dir build/asan --output-on-failure --parallel "$(nproc)" -L unit
 fi

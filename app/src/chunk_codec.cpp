@@ -11,19 +11,6 @@
 namespace b747::app::h5 {
 namespace {
 
-double entropy_bits_per_byte(const unsigned char* bytes, std::size_t n) {
-  std::array<std::uint32_t, 256> histogram{};
-  for (std::size_t i = 0; i < n; ++i) ++histogram[bytes[i]];
-  double bits = 0.0;
-  const double total = static_cast<double>(n);
-  for (const std::uint32_t count : histogram) {
-    if (count == 0) continue;
-    const double c = static_cast<double>(count);
-    bits -= c * std::log2(c / total);
-  }
-  return bits / total;
-}
-
 // HDF5's shuffle filter: byte j of element i goes to position j * elements + i.
 void shuffle(const unsigned char* in, std::size_t elements, std::size_t element_size,
              unsigned char* out) {
@@ -35,16 +22,43 @@ void shuffle(const unsigned char* in, std::size_t elements, std::size_t element_
 
 ChunkCodec::ChunkCodec(std::size_t max_chunk_bytes, int deflate_level)
     : level_(deflate_level),
+      count_log2_count_(max_chunk_bytes + 1),
       shuffled_(max_chunk_bytes),
       // a stored or Huffman block per byte plane: a few header bytes each beyond zlib's bound
       encoded_(compressBound(static_cast<uLong>(max_chunk_bytes)) + 1024) {
   if (max_chunk_bytes > UINT_MAX / 2) throw LogError("log chunk too large for one deflate call");
+  for (std::size_t c = 1; c < count_log2_count_.size(); ++c) {
+    const double count = static_cast<double>(c);
+    count_log2_count_[c] = count * std::log2(count);
+  }
   // zlib format (window 15, the default memory level), as HDF5's deflate filter inflates it.
   if (deflateInit2(&stream_, level_, Z_DEFLATED, 15, 8, strategy()) != Z_OK)
     throw LogError("zlib deflateInit2 failed");
 }
 
 ChunkCodec::~ChunkCodec() { deflateEnd(&stream_); }
+
+double ChunkCodec::entropy_bits_per_byte(const unsigned char* bytes, std::size_t n) const {
+  // four histograms, so that a run of equal bytes does not serialise on one counter
+  std::array<std::array<std::uint32_t, 256>, 4> histograms{};
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    ++histograms[0][bytes[i]];
+    ++histograms[1][bytes[i + 1]];
+    ++histograms[2][bytes[i + 2]];
+    ++histograms[3][bytes[i + 3]];
+  }
+  for (; i < n; ++i) ++histograms[0][bytes[i]];
+  // H = log2 n - (1/n) sum c log2 c
+  double sum = 0.0;
+  for (std::size_t symbol = 0; symbol < 256; ++symbol) {
+    const std::size_t count = std::size_t{histograms[0][symbol]} + histograms[1][symbol] +
+                              histograms[2][symbol] + histograms[3][symbol];
+    sum += count_log2_count_[count];
+  }
+  const double total = static_cast<double>(n);
+  return std::log2(total) - sum / total;
+}
 
 std::span<const unsigned char> ChunkCodec::encode(const void* chunk, std::size_t elements,
                                                   std::size_t element_size) {

@@ -32,8 +32,11 @@ class ChunkCodec {
 
  private:
   int strategy() const { return level_ == 1 ? Z_RLE : Z_DEFAULT_STRATEGY; }
+  // Order-0 entropy of n <= max_chunk_bytes bytes.
+  double entropy_bits_per_byte(const unsigned char* bytes, std::size_t n) const;
 
   int level_;
+  std::vector<double> count_log2_count_;  // c · log2 c for every count a plane can have
   z_stream stream_{};
   std::vector<unsigned char> shuffled_;
   std::vector<unsigned char> encoded_;

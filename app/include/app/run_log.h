@@ -31,7 +31,7 @@ std::string_view to_string(RunStatus status);
 
 struct LogOptions {
   std::size_t block_samples = 4096;  // buffer length = HDF5 chunk length, per dataset
-  int deflate_level = 1;  // 0 disables deflate+shuffle; 4 costs 12% more for 0.5% (docs)
+  int deflate_level = 1;  // 0 disables deflate+shuffle; 4 costs 30% more for <1% (docs)
 };
 
 // A root, group or dataset attribute: a UTF-8 string, an integer, a double or a string array.
