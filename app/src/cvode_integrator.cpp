@@ -13,8 +13,20 @@
 #include <sstream>
 
 namespace b747::app {
+namespace {
+
+// What CVODE's callback sees: the system, and how its last evaluation went (CVODE does not
+// always say that a failure came from the right-hand side: the Adams fixed-point iteration
+// reports a failed evaluation as CV_CONV_FAILURE).
+struct RhsContext {
+  OdeSystem* system = nullptr;
+  int last_flag = 0;
+};
+
+}  // namespace
 
 struct CvodeIntegrator::Sundials {
+  RhsContext rhs;
   SUNContext context = nullptr;
   N_Vector x = nullptr;
   N_Vector abstol = nullptr;
@@ -38,8 +50,9 @@ namespace {
 
 // CVODE calls back into C++ through this trampoline; the system promises not to throw.
 int rhs_trampoline(sunrealtype t, N_Vector x, N_Vector xdot, void* user_data) {
-  auto* system = static_cast<OdeSystem*>(user_data);
-  return system->derivatives(t, N_VGetArrayPointer(x), N_VGetArrayPointer(xdot));
+  auto* context = static_cast<RhsContext*>(user_data);
+  context->last_flag = context->system->derivatives(t, N_VGetArrayPointer(x), N_VGetArrayPointer(xdot));
+  return context->last_flag;
 }
 
 // CVODE prints its own errors by default; ours are raised as exceptions with the same facts.
@@ -85,7 +98,8 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& se
   s_->cvode = check_ptr(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, s_->context), "the CVODE memory");
   check(CVodeSetErrHandlerFn(s_->cvode, silent_error_handler, nullptr), "CVodeSetErrHandlerFn", t0_s);
   check(CVodeInit(s_->cvode, rhs_trampoline, t0_s, s_->x), "CVodeInit", t0_s);
-  check(CVodeSetUserData(s_->cvode, &system_), "CVodeSetUserData", t0_s);
+  s_->rhs.system = &system_;
+  check(CVodeSetUserData(s_->cvode, &s_->rhs), "CVodeSetUserData", t0_s);
   if (absolute_tols.empty()) {
     check(CVodeSStolerances(s_->cvode, settings.relative_tol, settings.absolute_tol),
           "CVodeSStolerances", t0_s);
@@ -117,7 +131,7 @@ const double* CvodeIntegrator::advance_to(double t_s) {
     std::ostringstream msg;
     msg << "CVODE failed at t = " << t_reached << " s: " << flag_name(flag);
     if (flag == CV_RHSFUNC_FAIL || flag == CV_REPTD_RHSFUNC_ERR || flag == CV_UNREC_RHSFUNC_ERR ||
-        flag == CV_FIRST_RHSFUNC_ERR)
+        flag == CV_FIRST_RHSFUNC_ERR || s_->rhs.last_flag != 0)
       msg << " (" << system_.failure_reason() << ")";
     throw IntegrationError(msg.str(), t_reached);
   }
