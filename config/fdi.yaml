@@ -23,8 +23,12 @@ models:
   # What the linear reduced model cannot explain, SI, phi theta psi V alpha beta h: the
   # residualised 0.05 s servo lag seen through the tiny Table 2 angle noise. 5e-4 rad on the
   # attitudes: with 2e-4 the nominal model failed its NIS test during the 120 deg turn (5 of 20
-  # flights declared unanticipated at 105-113 s); alpha, beta 2e-4 rad; 5 cm/s and 5 cm on V, h.
-  output_model_error_std: [5.0e-4, 5.0e-4, 5.0e-4, 5.0e-2, 2.0e-4, 2.0e-4, 1.0]
+  # flights declared unanticipated at 105-113 s); alpha, beta 2e-4 rad; 5 cm/s on V.
+  # Heading 3e-3 rad: in the nonlinear turn the trimmed turn rate is not the flown one and the
+  # heading error integrates (5e-4: 44 of 200 SPC flights declared unanticipated, heading the
+  # largest innovation; 3e-3: 15 of 200). Altitude 1 m: what the linear model misses of the
+  # altitude integral (5 cm: the SPC's pitch activity declared unanticipated at 15-19 s).
+  output_model_error_std: [5.0e-4, 5.0e-4, 3.0e-3, 5.0e-2, 2.0e-4, 2.0e-4, 1.0]
   faults:
     # 1 deg: the spread of a lock angle about the command when the IMM hands a lock model the
     # nominal estimate. With 0.2 deg the lock model took > 3 s to reach a 2.33 deg lock and
