@@ -4,7 +4,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build git pkg-config
-  libeigen3-dev libsundials-dev libyaml-cpp-dev libhdf5-dev hdf5-tools libcli11-dev
+  libeigen3-dev libsundials-dev libyaml-cpp-dev libhdf5-dev zlib1g-dev hdf5-tools libcli11-dev
   googletest libgtest-dev libbenchmark-dev
   python3 python3-h5py python3-numpy python3-matplotlib
   parallel
