@@ -1,7 +1,8 @@
 // Cost of one 10 Hz classifier step for the whole bank at the 747's sizes: 7 outputs, nominal +
 // elevator lock + stabilizer runaway + aileron lock (4 more states: the stuck positions and the
-// runaway rate) on a base model of 12 states (longitudinal + lateral) or 17 (the size of the
-// 747 binding: 10 rigid, 4 engines, 3 gust states), with 4, 8 or all 30 inputs.
+// runaway rate) on a base model of 12 states (longitudinal + lateral), 17 (the first 747
+// binding: 10 rigid, 4 engines, 3 gust states) or 20 (the binding now: 6 gust states, rotary
+// gusts included), with 4, 8 or all 30 inputs.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -70,6 +71,7 @@ BENCHMARK(ClassifierStep)
     ->Args({12, 8})
     ->Args({12, 30})
     ->Args({17, 30})
+    ->Args({20, 30})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
