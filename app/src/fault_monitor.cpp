@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "aircraft/atmosphere.h"
 #include "aircraft/dryden_scales.h"
 #include "fdi/b747_models.h"
 #include "fdi/mode.h"
@@ -13,7 +14,6 @@ namespace b747::app {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kGravity_mps2 = 9.80665;
 
 // The reduced model's rigid states lead its state vector: u v w p q r phi theta psi h
 // (fdi/b747_models.h).
@@ -47,9 +47,7 @@ double sin_flight_path(const aircraft::Outputs& y) {
 // off and no gust model, the 25 deg turn was declared unanticipated).
 fdi::FdiConfig for_turbulence(fdi::FdiConfig config, const aircraft::TurbulenceParams& turbulence, double h_m) {
   const double light = aircraft::dryden_scales(aircraft::TurbulenceIntensity::light, h_m).sigma_u_mps;
-  const double ratio = turbulence.intensity == aircraft::TurbulenceIntensity::off
-                           ? 1.0
-                           : std::max(1.0, aircraft::dryden_scales(turbulence.intensity, h_m).sigma_u_mps / light);
+  const double ratio = std::max(1.0, aircraft::dryden_scales(turbulence.intensity, h_m).sigma_u_mps / light);
   config.models.turbulence_std_mps *= ratio;
   config.models.turbulence_rate_std_radps *= ratio;
   return config;
@@ -113,7 +111,7 @@ void FaultMonitor::reschedule(double t_s, const aircraft::Outputs& measured, con
   spec.V_tas_mps = V_avg_mps_;
   spec.heading_deg = std::remainder(measured[aircraft::Output::psi], 2 * std::numbers::pi) * kDeg;
   spec.flight_path_deg = std::asin(std::clamp(sin_gamma_avg_, -0.25, 0.25)) * kDeg;
-  spec.turn_rate_deg_s = kGravity_mps2 * std::tan(bank_avg_rad_) / V_avg_mps_ * kDeg;
+  spec.turn_rate_deg_s = aircraft::kGravity_mps2 * std::tan(bank_avg_rad_) / V_avg_mps_ * kDeg;
   spec.pitch_surface = aircraft::PitchTrimSurface::elevator;
   spec.stabilizer_deg = held[aircraft::Control::stabilizer] * kDeg;
   if (latched_.anticipated() && fault_label(latched_) == "elevator_lock") {
@@ -130,7 +128,6 @@ void FaultMonitor::reschedule(double t_s, const aircraft::Outputs& measured, con
       classifier_ = make_classifier(config_, model_, trim, true);
       op_ = {t_s, trim.phi_rad, spec.V_tas_mps, spec.h_m, spec.turn_rate_deg_s / kDeg,
              spec.V_tas_mps * std::sin(gamma_deg / kDeg)};
-      ++rebuilds_;
       return;
     } catch (const aircraft::TrimError& e) {
       if (gamma_deg == 0.0 && log_) log_->event(t_s, "fdi", std::string("no trim to linearise the model set at: ") + e.what());
@@ -154,7 +151,6 @@ void FaultMonitor::latch(double t_s) {
     return;
   }
   latched_ = now;
-  latched_time_s_ = t_s;
   if (now.anticipated()) elevator_lock_rad_ = lock_estimate();
   if (log_) log_->event(t_s, "fdi", "declared " + fdi::describe(latched_, classifier_->fault_labels()));
 }

@@ -174,8 +174,6 @@ SpcFlight::SpcFlight(const SpcFlightParams& params, const FlightSetup& setup,
 
 SpcFlight::~SpcFlight() = default;
 
-InputSetKind SpcFlight::active_set() const { return active_->set.kind(); }
-
 void SpcFlight::reconfigure(double t_s, InputSetKind kind) {
   auto next = std::make_unique<Mode>(kind, mode_params(params_, kind), setup_, trim_, y_trim_, params_, identification_);
   const int p = next->spc.params().past_horizon;

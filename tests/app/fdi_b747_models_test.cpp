@@ -17,6 +17,7 @@
 #include "aircraft/linearize.h"
 #include "aircraft/sensors.h"
 #include "aircraft/trim.h"
+#include "../fdi/linear_test_systems.h"
 #include "app/config_reader.h"
 #include "fdi/b747_models.h"
 #include "fdi/classifier.h"
@@ -79,7 +80,7 @@ const B747ModelParams& model_params() {
 }
 class Linear747 {
  public:
-  explicit Linear747(std::uint64_t seed) : engine_(seed) {
+  explicit Linear747(std::uint64_t seed) : normal(seed) {
     const aircraft::LinearModel lin =
         aircraft::linearize(model(), aircraft::make_data(model()), paper_trim().x, paper_trim().u);
     const Eigen::Index n = lin.A.rows(), na = n + 3;
@@ -121,22 +122,7 @@ class Linear747 {
   }
 
  private:
-  double normal() {
-    // Box–Muller on mt19937_64 (bit-reproducible across standard libraries).
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    const double u1 = (static_cast<double>(engine_() >> 11) + 1.0) * 0x1.0p-53;
-    const double u2 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-    const double r = std::sqrt(-2 * std::log(u1));
-    spare_ = r * std::sin(2 * std::numbers::pi * u2);
-    has_spare_ = true;
-    return r * std::cos(2 * std::numbers::pi * u2);
-  }
-  std::mt19937_64 engine_;
-  bool has_spare_ = false;
-  double spare_ = 0;
+  testing::Normal normal;
   Eigen::MatrixXd A_, B_, C_;
   Eigen::VectorXd x_, y_trim_;
   double gust_decay_ = 0, gust_drive_ = 0;

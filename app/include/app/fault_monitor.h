@@ -15,7 +15,6 @@
 // altitude at its rate: those drifts are taken out of the measurements.
 #pragma once
 
-#include <limits>
 #include <memory>
 
 #include "aircraft/dryden.h"
@@ -43,11 +42,8 @@ class FaultMonitor {
 
   // The latched declaration: it holds across rebuilds of the model set.
   fdi::FaultMode mode() const { return latched_; }
-  double mode_time_s() const { return latched_time_s_; }
   // The label of an anticipated mode (k > 0), as the model set names it.
   const std::string& fault_label(fdi::FaultMode mode) const;
-  const fdi::Classifier& classifier() const { return *classifier_; }
-  int rebuilds() const { return rebuilds_; }
 
  private:
   struct Channels;
@@ -64,10 +60,8 @@ class FaultMonitor {
   std::unique_ptr<fdi::Classifier> classifier_;
   OperatingPoint op_;
   double bank_avg_rad_ = 0, V_avg_mps_ = 0, h_avg_m_ = 0, sin_gamma_avg_ = 0;
-  int rebuilds_ = 0;
   Eigen::VectorXd y_, u_;
   fdi::FaultMode latched_{};
-  double latched_time_s_ = std::numeric_limits<double>::quiet_NaN();
   double elevator_lock_rad_ = 0;  // the lock angle the elevator-lock model estimates
   RunLog* log_;
   std::unique_ptr<Channels> channels_;

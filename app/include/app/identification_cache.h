@@ -27,7 +27,6 @@ class IdentificationCache {
   static IdentificationCache from_environment();
 
   bool enabled() const { return !directory_.empty(); }
-  const std::filesystem::path& directory() const { return directory_; }
   std::optional<IdentificationData> load(const std::string& key) const;
   // True when the set was written.
   bool store(const std::string& key, const IdentificationData& data) const;

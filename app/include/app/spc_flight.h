@@ -96,8 +96,6 @@ class SpcFlight : public FlightController {
   void step(double t_s, const aircraft::Outputs& measured, const Setpoints& references,
             aircraft::Commands& commands) override;
 
-  InputSetKind active_set() const;
-
  private:
   struct Mode;
   struct Channels;
