@@ -24,6 +24,8 @@ nominal:                   # Table 1: aileron, elevator, rudder, engine
     forgetting: 0.999
     prior_floor: 0.1
     growth_guard: true
+    learning_gate_innovation: 25   # docs/closed-loop.md: a fault's first samples must not pull the model
+    learning_gate_hold: 30
     # 1 deg of theta costs as much as 1.8 m/s of V: with V at 10 the plan flew the airspeed on
     # the elevator and let theta sit 5 deg off its reference (docs/closed-loop.md)
     output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0]  # phi, theta, psi, V, alpha, beta, h (1/unit^2)
@@ -43,6 +45,8 @@ elevator_lock:             # Table 1: aileron, stabilizer, rudder, engine
     forgetting: 0.999
     prior_floor: 0.1
     growth_guard: true
+    learning_gate_innovation: 25   # docs/closed-loop.md: a fault's first samples must not pull the model
+    learning_gate_hold: 30
     output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0]
     input_weight: [1.0, 1.0, 1.0, 1.0]                   # aileron, stabilizer, rudder (1/rad^2), engine
     input_rate_weight: [1.0e4, 3.0e3, 1.0e4, 1.0e3]
@@ -58,7 +62,14 @@ unanticipated:             # Table 1: aileron, spoiler, elevator, stabilizer, ru
     forgetting: 0.999
     prior_floor: 0.1
     growth_guard: true
-    output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0]
+    # the dead-input test (docs/closed-loop.md): a dead rudder must not be banged between its stops
+    dead_input_window: 15     # 1.5 s
+    dead_input_evidence: 100
+    dead_input_share: 0.3
+    learning_delay: 15        # the test sees the first window against the model it starts from
+    # beta 3e3: a dead rudder leaves a steady sideslip (paper Sec. V.C); at 1e4 the plan buys it off
+    # with full differential thrust and the airspeed runs away (docs/closed-loop.md)
+    output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 3.0e3, 0]
     input_weight: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]     # aileron, spoiler, elevator, stabilizer, rudder, engines
     input_rate_weight: [1.0e4, 1.0e4, 3.0e3, 3.0e3, 1.0e4, 1.0e3, 1.0e3]
   excitation_amplitude: [0.035, 0.035, 0.017, 0.009, 0.035, 0.03, 0.03]

@@ -122,13 +122,16 @@ struct SpcFlight::Channels {
     cond_r11 = g.add("spc/cond_r11", "1", "max/min |diag R11|");
     slack = g.add("spc/slack", "1", "soft output-constraint slack (scaled)");
     input_set = g.add_int("spc/input_set", "1", "Table 1 input set flying: labels[k]");
+    learning = g.add_int("spc/learning", "1", "1 when the predictor learned this step (0: fault suspected, not classified)");
+    dead_inputs = g.add_int("spc/dead_inputs", "1", "bit k set: input k of the flying set is held as dead");
+    dead_evidence = g.add("spc/dead_evidence_max", "1", "largest dead-input evidence among inputs still acting");
     g.set_attribute(input_set, "labels", {"nominal", "elevator_lock", "unanticipated"});
   }
 
   LogGroup& g;
   Channel h_ref, psi_ref, phi_ref, theta_ref, V_ref, beta_ref;
-  IntChannel status, qp_status, qp_iterations, rejected, input_set;
-  Channel innovation, growth, min_r11, cond_r11, slack;
+  IntChannel status, qp_status, qp_iterations, rejected, input_set, learning, dead_inputs;
+  Channel innovation, growth, min_r11, cond_r11, slack, dead_evidence;
 };
 
 // The last p samples of (commands applied after y_k, y_k), for a bumpless switch: the new
@@ -215,7 +218,17 @@ void SpcFlight::step(double t_s, const aircraft::Outputs& measured, const Setpoi
   r_[static_cast<Eigen::Index>(aircraft::index(Output::theta))] = c.theta_ref_rad;
   r_[static_cast<Eigen::Index>(aircraft::index(Output::V_tas))] = c.V_tas_ref_mps;
   r_[static_cast<Eigen::Index>(aircraft::index(Output::beta))] = 0.0;
+  // a plant that has changed but is not classified yet must not pull the model it is flown with
+  active_->spc.set_learning(!(monitor_ && monitor_->fault_suspected()));
   const Eigen::VectorXd& u = active_->spc.step(y_, r_);
+  if (const int dead = active_->spc.report().input_declared_dead; dead >= 0 && log_) {
+    const SpcInput& input = active_->set.input(dead);
+    const double held = u[dead] * (input.is_engine ? 1.0 : kDeg);
+    char text[96];
+    std::snprintf(text, sizeof text, "%s held at %+.2f %s from trim", input.name.c_str(), held,
+                  input.is_engine ? "EPR" : "deg");
+    log_->event(t_s, "dead input", text);
+  }
   active_->set.apply(u.data(), commands);
   history_->push(commands, measured);
 
@@ -240,6 +253,15 @@ void SpcFlight::step(double t_s, const aircraft::Outputs& measured, const Setpoi
   ch.g.set(ch.min_r11, health.min_diag_r11);
   ch.g.set(ch.cond_r11, health.cond_estimate_r11);
   ch.g.set(ch.slack, rep.slack);
+  ch.g.set(ch.learning, rep.predictor_updated ? 1 : 0);
+  std::int32_t dead_bits = 0;
+  double evidence = 0.0;
+  for (Eigen::Index i = 0; i < health.dead.size(); ++i) {
+    if (health.dead(i)) dead_bits |= std::int32_t{1} << i;
+    else evidence = std::max(evidence, health.dead_evidence(i));
+  }
+  ch.g.set(ch.dead_inputs, dead_bits);
+  ch.g.set(ch.dead_evidence, evidence);
 }
 
 }  // namespace b747::app

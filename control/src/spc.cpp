@@ -45,7 +45,8 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
           4 * params.control_horizon * num_inputs + 1 + 2 * params.prediction_horizon * num_outputs,
           qp_settings),
       qp_inputs_only_(params.control_horizon * num_inputs + 1, 4 * params.control_horizon * num_inputs + 1,
-                      qp_settings) {
+                      qp_settings),
+      dead_test_(num_inputs, num_outputs, params.past_horizon, std::max(params.dead_input_window, 1)) {
   require(nc_ >= 1 && nc_ <= np_, "Spc: need 1 <= control_horizon <= prediction_horizon");
   require(op.u0.size() == static_cast<size_t>(m_) && op.u_scale.size() == static_cast<size_t>(m_) &&
               op.y0.size() == static_cast<size_t>(l_) && op.y_scale.size() == static_cast<size_t>(l_),
@@ -137,6 +138,9 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
   health_.innovation.setZero(l_);
   health_.input_effect.setZero(m_);
   health_.limit_fraction.setZero(m_);
+  health_.dead_evidence.setZero(m_);
+  health_.dead.setZero(m_);
+  dead_value_.setZero(m_);
 }
 
 void Spc::initialise(const Eigen::Ref<const Eigen::MatrixXd>& u, const Eigen::Ref<const Eigen::MatrixXd>& y) {
@@ -158,6 +162,10 @@ void Spc::reset() {
   u_s_.setZero();
   u_phys_ = u0_;
   real_samples_ = 0;
+  gate_closed_for_ = 0;
+  dead_test_armed_ = false;
+  health_.dead.setZero();
+  dead_test_.clear();
   qp_.clear_warm_start();
   qp_inputs_only_.clear_warm_start();
 }
@@ -174,6 +182,8 @@ void Spc::reset(const Eigen::Ref<const Eigen::MatrixXd>& u_past, const Eigen::Re
   u_s_ = u_prev_;
   u_phys_ = u_past.col(p_ - 1);
   real_samples_ = p_;
+  gate_closed_for_ = params_.learning_delay;
+  dead_test_armed_ = params_.dead_input_window > 0;
 }
 
 void Spc::set_input_limits(const Eigen::Ref<const Eigen::VectorXd>& u_min,
@@ -210,15 +220,23 @@ void Spc::set_applied_input(const Eigen::Ref<const Eigen::VectorXd>& u_applied) 
 }
 
 void Spc::learn(const Eigen::Ref<const Eigen::VectorXd>& y_scaled) {
+  report_.input_declared_dead = -1;
   report_.predictor_updated = false;
   report_.predictor_rejected = false;
   if (real_samples_ >= p_) {
     predictor_.predict_one(hist_, y_hat_);
     health_.innovation = y_scaled - y_hat_;
     health_.innovation_normalised = predictor_.normalised_innovation(health_.innovation);
-    report_.predictor_updated = true;
-    report_.predictor_rejected = !predictor_.update(hist_, y_scaled);
-    ++health_.updates;
+    if (dead_test_armed_) test_dead_inputs(health_.innovation);
+    if (params_.learning_gate_innovation > 0.0 && health_.innovation_normalised > params_.learning_gate_innovation)
+      gate_closed_for_ = params_.learning_gate_hold;
+    const bool gate_open = gate_closed_for_ == 0;
+    if (gate_closed_for_ > 0) --gate_closed_for_;
+    if (learning_ && gate_open) {
+      report_.predictor_updated = true;
+      report_.predictor_rejected = !predictor_.update(hist_, y_scaled);
+      ++health_.updates;
+    }
   }
   health_.min_diag_r11 = predictor_.min_diag_r11();
   health_.cond_estimate_r11 = predictor_.cond_estimate_r11();
@@ -228,6 +246,38 @@ void Spc::learn(const Eigen::Ref<const Eigen::VectorXd>& y_scaled) {
   health_.floor_folds = predictor_.floor_folds();
   health_.ridge_folds = predictor_.ridge_folds();
   predictor_.input_effect(health_.input_effect);
+}
+
+// The strongest evidence decides. For an input still acting it declares it dead; for one
+// already held it moves the held value to where the data now put it (a surface blown back as
+// the speed grows). Either way the window restarts: its terms were computed with the old
+// regressor.
+void Spc::test_dead_inputs(const Eigen::Ref<const Eigen::VectorXd>& innovation) {
+  dead_test_.add(predictor_, hist_, innovation);
+  health_.dead_evidence = dead_test_.evidence();
+  if (!dead_test_.full()) return;
+  const bool may_declare = health_.dead.sum() < params_.dead_input_max;
+  int i = -1;
+  for (int k = 0; k < m_; ++k)
+    if ((may_declare || health_.dead(k)) && (i < 0 || dead_test_.evidence()(k) > dead_test_.evidence()(i))) i = k;
+  if (i < 0) return;
+  const double evidence = dead_test_.evidence()(i);
+  // a new declaration must also explain a share of the window's innovation energy
+  if (evidence < params_.dead_input_evidence ||
+      (!health_.dead(i) && evidence < params_.dead_input_share * dead_test_.innovation_energy()))
+    return;
+  if (!health_.dead(i)) report_.input_declared_dead = i;
+  hold_dead_input(i, dead_test_.estimate()(i));
+  dead_test_.clear();
+}
+
+// From now on input i is c in the regressor (where the data say it sits) and in every move.
+void Spc::hold_dead_input(int i, double value) {
+  health_.dead(i) = 1;
+  dead_value_(i) = value;
+  for (int s = 0; s < p_; ++s) hist_(s * q_ + i) = value;
+  u_prev_(i) = value;
+  u_s_(i) = value;
 }
 
 void Spc::push_sample(const Eigen::Ref<const Eigen::VectorXd>& u_scaled,
@@ -262,6 +312,10 @@ void Spc::bound_moves() {
   report_.limits_relaxed = false;
   for (int k = 0; k < nc_; ++k)
     for (int i = 0; i < m_; ++i) {
+      if (health_.dead(i)) {
+        lo_(k * m_ + i) = hi_(k * m_ + i) = dead_value_(i);
+        continue;
+      }
       const double reach_lo = u_prev_(i) + (k + 1) * du_min_(i);
       const double reach_hi = u_prev_(i) + (k + 1) * du_max_(i);
       const double lo = std::min(u_min_(i), reach_hi);

@@ -245,11 +245,16 @@ void SpcPredictor::free_response(const Eigen::Ref<const Eigen::VectorXd>& window
   }
 }
 
+// Σ̂⁻¹ = N_eff (R22 R22ᵀ)⁻¹, so eᵀ Σ̂⁻¹ e = ‖√N_eff R22⁻¹ e‖².
+void SpcPredictor::whiten(Eigen::Ref<Eigen::VectorXd> v) const {
+  W_.block(nr_, nr_, l_, l_).triangularView<Eigen::Lower>().solveInPlace(v);
+  v *= std::sqrt(n_eff_);
+}
+
 double SpcPredictor::normalised_innovation(const Eigen::Ref<const Eigen::VectorXd>& e) {
-  // Σ̂⁻¹ = N_eff (R22 R22ᵀ)⁻¹, so eᵀ Σ̂⁻¹ e = N_eff ‖R22⁻¹ e‖².
   solve_work_ = e;
-  W_.block(nr_, nr_, l_, l_).triangularView<Eigen::Lower>().solveInPlace(solve_work_);
-  return n_eff_ * solve_work_.squaredNorm() / l_;
+  whiten(solve_work_);
+  return solve_work_.squaredNorm() / l_;
 }
 
 void SpcPredictor::input_effect(Eigen::Ref<Eigen::VectorXd> effect) const {

@@ -260,5 +260,138 @@ TEST(SpcClosedLoop, ReadaptsAfterAnInputSticks) {
   EXPECT_LT(effect(1), 0.3 * std::min(effect(0), effect(2)));
 }
 
+
+// The dead-input test (docs/spc.md §8) on the loop above, used as the app uses it: healthy
+// inputs under square-wave references and noise are never declared; after an input sticks away
+// from its command, the loop stops learning (the fault is suspected), then hands its flown past
+// to a reset (the reconfiguration), and the input is declared within the test window and held
+// where it sits. The test's hypothesis, "input i has sat at c over the
+// whole past window", holds only once the input has been dead for p samples: hence the reset.
+SpcParams dead_input_params() {
+  SpcParams params = loop_params();
+  params.past_horizon = 15;  // 0.8^15 ≈ 0.04: the VARX is close to exact on loop_plant
+  params.dead_input_window = 15;
+  params.dead_input_evidence = 100.0;
+  params.dead_input_share = 0.3;
+  params.learning_delay = 15;
+  return params;
+}
+
+TEST(SpcDeadInput, HealthyInputsAreNeverDeclaredDead) {
+  Loop loop(loop_plant(0.02), dead_input_params());
+  const VectorXd rate = VectorXd::Constant(kInputs, 0.2);
+  loop.spc.set_input_limits(loop.u0.array() - 2.0, loop.u0.array() + 2.0, -rate, rate);
+  const int p = dead_input_params().past_horizon;
+  MatrixXd u_flown(kInputs, p), y_flown(kOutputs, p);
+  double max_evidence = 0.0;
+  for (int k = 0; k < 3000 + p; ++k) {
+    if (k == p) loop.spc.reset(u_flown, y_flown);  // arms the test
+    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
+    const VectorXd y = loop.measure();
+    const VectorXd u = loop.spc.step(y, loop.y0 + reference(0.5 * sign, -0.4 * sign));
+    if (k < p) {
+      u_flown.col(k) = u;
+      y_flown.col(k) = y;
+    }
+    loop.apply(u);
+    ASSERT_EQ(loop.spc.report().input_declared_dead, -1) << k;
+    max_evidence = std::max(max_evidence, loop.spc.health().dead_evidence.maxCoeff());
+  }
+  RecordProperty("healthy_max_evidence", std::to_string(max_evidence));
+  EXPECT_EQ(loop.spc.health().dead.sum(), 0);
+  EXPECT_LT(max_evidence, 0.5 * dead_input_params().dead_input_evidence);
+}
+
+TEST(SpcDeadInput, DeclaresAStuckInputAndHoldsItWhereItSits) {
+  const SpcParams params = dead_input_params();
+  Loop loop(loop_plant(0.02), params);
+  const VectorXd rate = VectorXd::Constant(kInputs, 0.2);
+  loop.spc.set_input_limits(loop.u0.array() - 2.0, loop.u0.array() + 2.0, -rate, rate);
+  constexpr int kStuckAt = 300, kResetAt = 340, kStuck = 1;
+  const int p = params.past_horizon;
+  const double stuck_value = loop.u0(kStuck) + 0.8;
+  int declared_at = -1;
+  double held = 0.0;
+  MatrixXd u_flown(kInputs, 1200), y_flown(kOutputs, 1200);
+  std::vector<double> error;
+  for (int k = 0; k < 1200; ++k) {
+    if (k == kStuckAt) loop.spc.set_learning(false);
+    if (k == kResetAt) {
+      loop.spc.reset(u_flown.middleCols(k - p, p), y_flown.middleCols(k - p, p));
+      loop.spc.set_learning(true);
+    }
+    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
+    const VectorXd r = loop.y0 + reference(0.5 * sign, -0.4 * sign);
+    const VectorXd y = loop.measure();
+    error.push_back((y - r).head(2).norm());
+    VectorXd u = loop.spc.step(y, r);
+    if (loop.spc.report().input_declared_dead >= 0) {
+      ASSERT_EQ(declared_at, -1) << "a second declaration at " << k;
+      ASSERT_EQ(loop.spc.report().input_declared_dead, kStuck) << k;
+      declared_at = k;
+      held = u(kStuck);
+    }
+    // held: it moves only when the test re-places it where the data put it
+    if (declared_at >= 0) {
+      ASSERT_NEAR(u(kStuck), stuck_value, 0.1) << k;
+    }
+    u_flown.col(k) = u;
+    y_flown.col(k) = y;
+    if (k >= kStuckAt) u(kStuck) = stuck_value;
+    loop.apply(u);
+  }
+  RecordProperty("declared_after_reset_samples", declared_at - kResetAt);
+  ASSERT_GE(declared_at, kResetAt);
+  EXPECT_LE(declared_at - kResetAt, 2 * params.dead_input_window);
+  // a near-exact model: the held value is where the input sits
+  EXPECT_NEAR(held, stuck_value, 0.1);
+  // and the two live inputs track again
+  double late = 0.0;
+  for (int k = 1100; k < 1200; ++k)
+    if (k % 60 >= 25) late = std::max(late, error[static_cast<size_t>(k)]);
+  EXPECT_LT(late, 0.3);
+}
+
+// The learning gate: a jump of the plant shuts learning for the hold; a reset from flown data
+// waits learning_delay samples.
+TEST(SpcLearningGate, ShutsOnAnOutlierAndAfterAReset) {
+  SpcParams params = adaptation_params();
+  params.learning_gate_innovation = 25.0;
+  params.learning_gate_hold = 20;
+  params.learning_delay = 7;
+  Loop loop(loop_plant(0.02), params);
+  const VectorXd r = loop.y0;
+  for (int k = 0; k < 100; ++k) {
+    loop.apply(loop.spc.step(loop.measure(), r));
+    if (k > params.past_horizon) {
+      ASSERT_TRUE(loop.spc.report().predictor_updated) << k;
+    }
+  }
+  loop.plant.x += VectorXd::Constant(loop.plant.x.size(), 5.0);  // an upset no model predicts
+  int shut = 0;
+  for (int k = 0; k < 60; ++k) {
+    loop.apply(loop.spc.step(loop.measure(), r));
+    if (!loop.spc.report().predictor_updated) ++shut;
+    if (k == 0) {
+      EXPECT_GT(loop.spc.health().innovation_normalised, params.learning_gate_innovation);
+    }
+  }
+  EXPECT_GE(shut, params.learning_gate_hold);
+  EXPECT_TRUE(loop.spc.report().predictor_updated);  // re-opened once the data fit again
+
+  // the flown past, as a reconfiguration hands it over
+  MatrixXd u_past(kInputs, params.past_horizon), y_past(kOutputs, params.past_horizon);
+  for (int k = 0; k < params.past_horizon; ++k) {
+    y_past.col(k) = loop.measure();
+    u_past.col(k) = loop.spc.step(y_past.col(k), r);
+    loop.apply(u_past.col(k));
+  }
+  loop.spc.reset(u_past, y_past);
+  for (int k = 0; k < params.learning_delay + 3; ++k) {
+    loop.apply(loop.spc.step(loop.measure(), r));
+    EXPECT_EQ(loop.spc.report().predictor_updated, k >= params.learning_delay) << k;
+  }
+}
+
 }  // namespace
 }  // namespace b747::control

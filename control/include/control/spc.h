@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "control/dead_input_test.h"
 #include "control/qp.h"
 #include "control/spc_params.h"
 #include "control/spc_predictor.h"
@@ -35,6 +36,7 @@ struct SpcStepReport {
   bool predictor_rejected = false;  // the new Ξ₀ failed a guard; the last accepted one is used
   bool limits_relaxed = false;      // u bounds widened to what the rate limits can reach
   double slack = 0.0;               // output-constraint slack ε (scaled units)
+  int input_declared_dead = -1;     // the input the dead-input test declared this step, or −1
 };
 
 // Health signals for logging (read-only; sized at construction).
@@ -47,6 +49,8 @@ struct SpcHealth {
   double effective_samples = 0;     // N_eff = Σ λ^k
   Eigen::VectorXd input_effect;     // per input: ‖Markov column‖ over the horizon, scaled (m)
   Eigen::VectorXd limit_fraction;   // per input: EW fraction of steps on a u bound (m)
+  Eigen::VectorXd dead_evidence;    // per input: ΔJ of the dead-input test over its window (m)
+  Eigen::VectorXi dead;             // per input: 1 once declared dead and held (m)
   long steps = 0;
   long updates = 0;
   long rejected_predictors = 0;
@@ -68,7 +72,9 @@ class Spc {
 
   // Past window at the operating point; updates start after p real samples. Last input = u0.
   void reset();
-  // Past window from p physical samples (columns oldest first); updates start at once.
+  // Past window from p physical samples (columns oldest first); updates start after
+  // learning_delay samples. This arms the dead-input test (if configured): a mode entered on a
+  // fault declaration, when a dead input has sat still over the whole past window.
   void reset(const Eigen::Ref<const Eigen::MatrixXd>& u_past, const Eigen::Ref<const Eigen::MatrixXd>& y_past);
 
   // Physical limits. Input bounds and per-sample rate limits (rate_min ≤ 0 ≤ rate_max) are
@@ -88,6 +94,9 @@ class Spc {
   // If the applied u_{t−1} differed from the last output (e.g. another instance was in
   // control), say so before the next step().
   void set_applied_input(const Eigen::Ref<const Eigen::VectorXd>& u_applied);
+  // Off: the predictor keeps its Ξ₀ (e.g. while a fault is suspected but not yet classified,
+  // so the data of a changed plant do not pull the old model); innovations are still computed.
+  void set_learning(bool on) { learning_ = on; }
 
   const Eigen::VectorXd& input() const { return u_phys_; }
   const SpcStepReport& report() const { return report_; }
@@ -107,6 +116,8 @@ class Spc {
   void bound_moves();
   void push_sample(const Eigen::Ref<const Eigen::VectorXd>& u_scaled, const Eigen::Ref<const Eigen::VectorXd>& y_scaled);
   void note_limit_usage();
+  void test_dead_inputs(const Eigen::Ref<const Eigen::VectorXd>& innovation);
+  void hold_dead_input(int i, double value);
 
   int m_, l_, p_, np_, nc_, q_;
   SpcParams params_;
@@ -126,6 +137,11 @@ class Spc {
   // past: hist_ = w_p(t) = [z_{t−p}; …; z_{t−1}]
   Eigen::VectorXd hist_, window_, y_s_, u_prev_, y_hat_;
   int real_samples_ = 0;
+  bool learning_ = true;
+  int gate_closed_for_ = 0;     // samples the learning gate stays shut
+  DeadInputTest dead_test_;
+  bool dead_test_armed_ = false;  // by a reset from flown data
+  Eigen::VectorXd dead_value_;  // scaled value a dead input is held at
 
   // QP data: x = [ū (N_c·m); ε]
   Eigen::VectorXd y_free_, r_s_;

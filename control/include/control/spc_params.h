@@ -32,6 +32,25 @@ struct SpcParams {
   double slack_linear_weight = 1.0e4;
   double slack_quadratic_weight = 1.0;
 
+  // Learning gate: no update while any of the last learning_gate_hold a-priori normalised
+  // innovations exceeded learning_gate_innovation (a plant that has just changed must not pull
+  // the model before it is classified; the gate re-opens once the data fit again). 0 = off.
+  double learning_gate_innovation = 0.0;
+  int learning_gate_hold = 1;
+  // Samples after a reset from flown data (a reconfiguration) before the predictor learns: the
+  // dead-input test first sees the new mode's data against the model it was initialised with.
+  int learning_delay = 0;
+
+  // Dead-input test (control/dead_input_test.h), armed by a reset from flown data (a mode
+  // entered on a fault declaration): over the last dead_input_window samples, an
+  // input whose "sits at a constant" hypothesis gains at least dead_input_evidence (ΔJ, whitened
+  // squared innovations) is held at that constant for good: its moves are removed from the QP
+  // and its past values in the regressor set to it. 0 = off.
+  int dead_input_window = 0;
+  double dead_input_evidence = 100.0;
+  double dead_input_share = 0.5;  // ... and it must explain this share of the window's J_0
+  int dead_input_max = 1;         // inputs that may be declared dead (1: a single fault)
+
   // Health: memory (samples) of the exponentially weighted "input on its limit" fraction.
   double limit_usage_memory = 600.0;
 
@@ -51,6 +70,13 @@ struct SpcParams {
     v.field("input_rate_weight", input_rate_weight);
     v.optional("slack_linear_weight", slack_linear_weight, 0.0, 1.0e12);
     v.optional("slack_quadratic_weight", slack_quadratic_weight, 1.0e-9, 1.0e12);
+    v.optional("learning_gate_innovation", learning_gate_innovation, 0.0, 1.0e9);
+    v.optional("learning_gate_hold", learning_gate_hold, 1, 100000);
+    v.optional("learning_delay", learning_delay, 0, 100000);
+    v.optional("dead_input_window", dead_input_window, 0, 1000);
+    v.optional("dead_input_evidence", dead_input_evidence, 1.0, 1.0e9);
+    v.optional("dead_input_share", dead_input_share, 0.0, 1.0);
+    v.optional("dead_input_max", dead_input_max, 1, 100);
     v.optional("limit_usage_memory", limit_usage_memory, 1.0, 1.0e7);
   }
 

@@ -78,6 +78,8 @@ class SpcPredictor {
   long ridge_folds() const { return ridge_folds_; }
   // eᵀ Σ̂⁻¹ e / l with Σ̂ = R22 R22ᵀ / N_eff: ≈ 1 for a consistent innovation e (scaled).
   double normalised_innovation(const Eigen::Ref<const Eigen::VectorXd>& e);
+  // v ← √N_eff R22⁻¹ v: an innovation-shaped vector in units of the innovation's std.
+  void whiten(Eigen::Ref<Eigen::VectorXd> v) const;
   // Per input: ‖[h_1; …; h_{N_p}](:, i)‖₂ of the accepted predictor (scaled units).
   void input_effect(Eigen::Ref<Eigen::VectorXd> effect) const;
 

@@ -1,0 +1,49 @@
+"""The paper's rudder runaway flown by the SPC (issue 6 acceptance, docs/results.md): declared
+unanticipated no later than the paper's T = 23.2 s, the dead rudder isolated by the SPC's
+dead-input test and held (not banged between its stops), wings level again within 40 s of the
+fault, the heading change within 5 deg by T = 200 s and the descent flown. Seed 8 of the eight
+reported in docs/results.md; the table there lists the two seeds (1, 7) that do not descend."""
+import sys
+import pathlib
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from b747sim_testing import ROOT, TempDirTest, fly  # noqa: E402
+
+
+def text(value):
+    return value.decode() if isinstance(value, bytes) else value
+
+
+class RudderRunawayRecovery(TempDirTest):
+    def test_spc_isolates_the_dead_rudder_and_flies_the_trajectory(self):
+        log = self.dir / "rr.h5"
+        fly(ROOT / "scenarios" / "rudder_runaway.yaml", log, "--seed", "8", timeout=300)
+        with h5py.File(log, "r") as f:
+            self.assertEqual(text(f.attrs["status"]), "completed")
+            events = [(float(a), text(b), text(c)) for a, b, c in
+                      zip(f["events/time_s"][:], f["events/kind"][:], f["events/text"][:])]
+            p = f["plant"]
+            t = p["time_s"][:]
+            phi, psi, h = p["phi_deg"][:], p["psi_deg"][:], p["h_m"][:]
+            rudder_cmd = p["commands/upper_rudder"][:]
+            t_fdi, mode = f["fdi/time_s"][:], f["fdi/mode"][:]
+        declared = t_fdi[np.nonzero(mode)[0][0]]
+        self.assertTrue(np.all(mode[t_fdi >= declared] == -1), "not declared unanticipated")
+        self.assertLessEqual(declared, 23.2)
+        dead = [(a, c) for a, b, c in events if b == "dead input"]
+        self.assertEqual(len(dead), 1, dead)
+        self.assertTrue(dead[0][1].startswith("rudder held at"), dead)
+        self.assertLess(dead[0][0] - declared, 3.0)
+        # held: the rudder command no longer swings (before the test it went stop to stop)
+        after = t >= dead[0][0] + 0.5
+        rate = np.diff(rudder_cmd[after][::10]) / 0.1
+        self.assertLess(np.sqrt(np.mean(rate ** 2)), 3.0)
+        self.assertLess(np.ptp(rudder_cmd[after]), 10.0)
+        # wings level within 40 s of the fault, until the heading change
+        self.assertLess(np.abs(phi[(t >= 58) & (t <= 100)]).max(), 10.0)
+        self.assertLess(abs(psi[np.searchsorted(t, 200.0)] - 300.0), 5.0)
+        self.assertLess(h[-1], 150.0)
+        self.assertGreater(h.min(), 80.0)
