@@ -57,7 +57,9 @@ elevator_lock:             # Table 1: aileron, stabilizer, rudder, engine
 unanticipated:             # Table 1: aileron, spoiler, elevator, stabilizer, rudder, left engines, right engines
   spc:
     past_horizon: 20
-    prediction_horizon: 50
+    # 8 s: with a dead rudder the yaw balance needs differential thrust, whose airspeed effect
+    # a 5 s plan does not see; at 50 three of eight seeds ran fast and did not descend
+    prediction_horizon: 80
     control_horizon: 5
     forgetting: 0.999
     prior_floor: 0.1
@@ -70,7 +72,9 @@ unanticipated:             # Table 1: aileron, spoiler, elevator, stabilizer, ru
     # beta 3e3: a dead rudder leaves a steady sideslip (paper Sec. V.C); at 1e4 the plan buys it off
     # with full differential thrust and the airspeed runs away (docs/closed-loop.md)
     output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 3.0e3, 0]
-    input_weight: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]     # aileron, spoiler, elevator, stabilizer, rudder, engines
+    # stabilizer 1e4: it and the elevator are one pitch control to the model; unweighted the pair
+    # drifted apart (elevator at +20, stabilizer at -10) and the pitch authority was gone
+    input_weight: [1.0, 1.0, 1.0, 1.0e4, 1.0, 1.0, 1.0]   # aileron, spoiler, elevator, stabilizer, rudder, engines
     input_rate_weight: [1.0e4, 1.0e4, 3.0e3, 3.0e3, 1.0e4, 1.0e3, 1.0e3]
   excitation_amplitude: [0.035, 0.035, 0.017, 0.009, 0.035, 0.03, 0.03]
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]

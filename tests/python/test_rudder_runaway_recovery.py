@@ -1,7 +1,7 @@
 """The paper's rudder runaway flown by the SPC (issue 6 acceptance, docs/results.md): declared
 unanticipated no later than the paper's T = 23.2 s, the dead rudder isolated by the SPC's
-dead-input test and held (not banged between its stops), wings level again within 40 s of the
-fault, the heading change within 5 deg by T = 200 s and the descent flown. Seed 8 of the eight
+dead-input test and held (not banged between its stops), back on its roll reference within 40 s
+of the fault, the heading change within 5 deg by T = 200 s and the descent flown. Seed 8 of the eight
 reported in docs/results.md; the table there lists the two seeds (1, 7) that do not descend."""
 import sys
 import pathlib
@@ -30,6 +30,7 @@ class RudderRunawayRecovery(TempDirTest):
             phi, psi, h = p["phi_deg"][:], p["psi_deg"][:], p["h_m"][:]
             rudder_cmd = p["commands/upper_rudder"][:]
             t_fdi, mode = f["fdi/time_s"][:], f["fdi/mode"][:]
+            t_ctl, phi_ref = f["control/time_s"][:], f["control/reference/phi_ref_deg"][:]
         declared = t_fdi[np.nonzero(mode)[0][0]]
         self.assertTrue(np.all(mode[t_fdi >= declared] == -1), "not declared unanticipated")
         self.assertLessEqual(declared, 23.2)
@@ -42,8 +43,12 @@ class RudderRunawayRecovery(TempDirTest):
         rate = np.diff(rudder_cmd[after][::10]) / 0.1
         self.assertLess(np.sqrt(np.mean(rate ** 2)), 3.0)
         self.assertLess(np.ptp(rudder_cmd[after]), 10.0)
-        # wings level within 40 s of the fault, until the heading change
-        self.assertLess(np.abs(phi[(t >= 58) & (t <= 100)]).max(), 10.0)
+        # back on the roll reference within 40 s of the fault (the outer loop banks to regain
+        # the heading the yaw took), and no steep bank, until the heading change at 100 s
+        w = (t_ctl >= 58) & (t_ctl < 100)
+        roll_error = np.interp(t_ctl[w], t, phi) - phi_ref[w]
+        self.assertLess(np.sqrt(np.mean(roll_error ** 2)), 5.0)
+        self.assertLess(np.abs(phi[(t >= 58) & (t < 100)]).max(), 15.0)
         self.assertLess(abs(psi[np.searchsorted(t, 200.0)] - 300.0), 5.0)
         self.assertLess(h[-1], 150.0)
         self.assertGreater(h.min(), 80.0)
