@@ -24,8 +24,10 @@ nominal:                   # Table 1: aileron, elevator, rudder, engine
     forgetting: 0.999
     prior_floor: 0.1
     growth_guard: true
-    learning_gate_innovation: 25   # docs/closed-loop.md: a fault's first samples must not pull the model
-    learning_gate_hold: 30
+    # a fault's first samples must not pull the model (docs/closed-loop.md); nominal flight
+    # reaches 110 now and then, and a gate at 25 (30 samples) doubled the false alarms
+    learning_gate_innovation: 100
+    learning_gate_hold: 10
     # 1 deg of theta costs as much as 1.8 m/s of V: with V at 10 the plan flew the airspeed on
     # the elevator and let theta sit 5 deg off its reference (docs/closed-loop.md)
     output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0]  # phi, theta, psi, V, alpha, beta, h (1/unit^2)
@@ -45,8 +47,10 @@ elevator_lock:             # Table 1: aileron, stabilizer, rudder, engine
     forgetting: 0.999
     prior_floor: 0.1
     growth_guard: true
-    learning_gate_innovation: 25   # docs/closed-loop.md: a fault's first samples must not pull the model
-    learning_gate_hold: 30
+    # a fault's first samples must not pull the model (docs/closed-loop.md); nominal flight
+    # reaches 110 now and then, and a gate at 25 (30 samples) doubled the false alarms
+    learning_gate_innovation: 100
+    learning_gate_hold: 10
     output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0]
     input_weight: [1.0, 1.0, 1.0, 1.0]                   # aileron, stabilizer, rudder (1/rad^2), engine
     input_rate_weight: [1.0e4, 3.0e3, 1.0e4, 1.0e3]
@@ -66,8 +70,10 @@ unanticipated:             # Table 1: aileron, spoiler, elevator, stabilizer, ru
     growth_guard: true
     # the dead-input test (docs/closed-loop.md): a dead rudder must not be banged between its stops
     dead_input_window: 15     # 1.5 s
-    dead_input_evidence: 100
-    dead_input_share: 0.3
+    # the runaway rudder gives 15000 (0.7-0.9 of J_0); healthy inputs after a false alarm gave up
+    # to 3700 (0.23-0.52 of J_0) at the first setting, 100 and 0.3 (docs/closed-loop.md)
+    dead_input_evidence: 3000
+    dead_input_share: 0.5
     learning_delay: 15        # the test sees the first window against the model it starts from
     # beta 3e3: a dead rudder leaves a steady sideslip (paper Sec. V.C); at 1e4 the plan buys it off
     # with full differential thrust and the airspeed runs away (docs/closed-loop.md)
