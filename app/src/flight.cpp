@@ -37,6 +37,17 @@ struct Flight::Parts {
         loop(kTick_s),
         x(trim.x) {
     plant.commands = trim.u;
+    // g_0, from the trim state as the first tick's sensors would see it without a gust
+    const aircraft::FlightState start = aircraft::observe(model, data, trim.x.data());
+    plant.gust.hold(0.0, gust_sample(trim.x.data(), start.V_tas_mps, start.h_m));
+  }
+
+  // The next sample of turbulence plus steady wind, drawn at the state x (V, h observed there).
+  aircraft::Gust gust_sample(const double* x_now, double V_tas_mps, double h_m) {
+    const Eigen::Matrix3d C_b_to_n = aircraft::rotation_body_to_ned(aircraft::quaternion_of(x_now));
+    aircraft::Gust g = turbulence.step(V_tas_mps, h_m);
+    g.velocity_b_mps += wind.velocity_b_mps(C_b_to_n, h_m);
+    return g;
   }
 
   PlantSystem plant;
@@ -67,7 +78,7 @@ Flight::~Flight() = default;
 void Flight::add_stages() {
   Parts& p = *parts_;
   p.loop.add_stage("sensors", 1, [this, &p](const Tick& tick) {
-    p.flight = aircraft::observe(model_, data_, tick.x, p.plant.gust);
+    p.flight = aircraft::observe(model_, data_, tick.x, p.plant.gust.at(tick.t_s));  // g_k
     if (p.plant.last_status() == aircraft::Status::out_of_envelope)
       throw EnvelopeExceeded(envelope_message(tick.t_s, p.flight, "state left the model's envelope"));
     if (p.flight.h_m < 0.0) throw EnvelopeExceeded(envelope_message(tick.t_s, p.flight, "ground impact"));
@@ -91,11 +102,11 @@ void Flight::add_stages() {
       if (fault_listener_) fault_listener_(tick.t_s, f.fault);
     }
   });
+  // One tick ahead: g_{k+1} from V and h at t_k, the sample the right-hand side ramps to over
+  // [t_k, t_{k+1}]. The gust is continuous, so this is no discontinuity (docs/architecture.md).
   p.loop.add_stage("turbulence", 1, [&p](const Tick& tick) {
-    const Eigen::Matrix3d C_b_to_n = aircraft::rotation_body_to_ned(aircraft::quaternion_of(tick.x));
-    p.plant.gust = p.turbulence.step(p.flight.V_tas_mps, p.flight.h_m);
-    p.plant.gust.velocity_b_mps += p.wind.velocity_b_mps(C_b_to_n, p.flight.h_m);
-    p.loop.mark_discontinuity();
+    p.plant.gust.ramp_to(static_cast<double>(tick.k + 1) * kTick_s,
+                         p.gust_sample(tick.x, p.flight.V_tas_mps, p.flight.h_m));
   });
   p.loop.add_stage("recorder", 1, [this, &p](const Tick& tick) {
     if (recorder_) recorder_({tick, p.flight, p.measured, p.plant.commands, p.setpoints});

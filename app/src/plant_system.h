@@ -1,8 +1,10 @@
-// The aircraft as CVODE sees it: aircraft::derivatives with the commands and the gust held
-// over the tick by the run's stages.
+// The aircraft as CVODE sees it: aircraft::derivatives with the commands held over the tick
+// and the gust ramped linearly from the tick's sample to the next (gust_ramp.h), both set by
+// the run's stages.
 #pragma once
 
 #include "aircraft/plant.h"
+#include "app/gust_ramp.h"
 #include "app/ode_system.h"
 
 namespace b747::app {
@@ -12,13 +14,13 @@ class PlantSystem : public OdeSystem {
   PlantSystem(const aircraft::Model& model, const aircraft::Data& data)
       : model_(model), data_(data) {}
 
-  aircraft::Commands commands;
-  aircraft::Gust gust;
+  aircraft::Commands commands;  // a change is a discontinuity: the stage marks it
+  GustRamp gust;                // continuous in time: no restart needed
 
   int size() const override { return static_cast<int>(aircraft::kNumStates); }
 
   int derivatives(double t, const double* x, double* xdot) noexcept override {
-    status_ = aircraft::derivatives(model_, data_, t, x, commands, gust, xdot);
+    status_ = aircraft::derivatives(model_, data_, t, x, commands, gust.at(t), xdot);
     // a non-finite state is recoverable for CVODE (it retries with a smaller step); leaving the
     // aerodynamic envelope is judged by the run between ticks, not inside a trial step
     return status_ == aircraft::Status::non_finite_input ? 1 : 0;

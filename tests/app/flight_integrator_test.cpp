@@ -1,6 +1,6 @@
 // The run's plant integrated by each method against a tight CVODE reference: 30 s of the
-// paper's condition with light Dryden turbulence and a new gust sample (a restart) every tick,
-// the way the app flies it (app::Flight, open loop).
+// paper's condition with light Dryden turbulence, a new gust sample every tick ramped to
+// linearly (no restart), the way the app flies it (app::Flight, open loop).
 #include "app/flight.h"
 
 #include <gtest/gtest.h>
@@ -69,7 +69,7 @@ TEST(FlightIntegrator, DormandPrinceMatchesATightCvodeReferenceWithTurbulence) {
   EXPECT_LT(max_difference(dopri.V_tas_mps, reference.V_tas_mps), 1e-5);
   EXPECT_LT(max_difference(dopri.theta_rad, reference.theta_rad), 1e-6);
   EXPECT_EQ(dopri.stats.steps, 3000);
-  EXPECT_EQ(dopri.stats.reinits, 3000);  // a new gust sample every tick
+  EXPECT_EQ(dopri.stats.reinits, 0);  // the gust is continuous; open loop, no fault: no restart
 }
 
 TEST(FlightIntegrator, SameSeedGivesBitIdenticalFlights) {

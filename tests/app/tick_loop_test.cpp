@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/cvode_integrator.h"
+#include "app/gust_ramp.h"
 
 namespace b747::app {
 namespace {
@@ -34,6 +35,18 @@ class HeldIntegrator : public OdeSystem {
   int size() const override { return 1; }
   int derivatives(double, const double*, double* xdot) noexcept override {
     xdot[0] = u;
+    return 0;
+  }
+};
+
+// x' = g(t), g ramped linearly between per-tick samples as the run's gust is: continuous, with
+// a kink at every tick.
+class RampedIntegrator : public OdeSystem {
+ public:
+  GustRamp gust;
+  int size() const override { return 1; }
+  int derivatives(double t, const double*, double* xdot) noexcept override {
+    xdot[0] = gust.at(t).velocity_b_mps.x();
     return 0;
   }
 };
@@ -94,6 +107,37 @@ TEST_P(TickLoopMethods, TenHertzZeroOrderHoldIsExactAndReinitialised) {
   EXPECT_EQ(checks, 100);
   EXPECT_NEAR(integrator.state()[0], expected, 1e-12);
   EXPECT_EQ(integrator.stats().reinits, 100);
+}
+
+// A new sample every tick without a restart: the integral of the ramp is the trapezoid sum,
+// exactly, and the integrator keeps its history (no re-initialisation at all).
+TEST_P(TickLoopMethods, PerTickRampIsIntegratedWithoutRestart) {
+  RampedIntegrator sys;
+  auto sample = [](std::int64_t k) {
+    aircraft::Gust g;
+    g.velocity_b_mps.x() = std::sin(static_cast<double>(k));  // O(1) jumps of slope at every tick
+    return g;
+  };
+  sys.gust.hold(0.0, sample(0));
+  const double x0[1] = {0.0};
+  IntegratorSettings settings;
+  settings.method = GetParam();
+  const auto integrator_owner = make_integrator(sys, settings, 0.0, x0);
+  Integrator& integrator = *integrator_owner;
+  TickLoop loop(0.01);
+  double expected = 0.0, worst = 0.0;
+  loop.add_stage("turbulence", 1, [&](const Tick& tick) {
+    worst = std::max(worst, std::abs(tick.x[0] - expected));
+    sys.gust.ramp_to(static_cast<double>(tick.k + 1) * 0.01, sample(tick.k + 1));
+    expected += 0.01 * 0.5 * (std::sin(static_cast<double>(tick.k)) + std::sin(static_cast<double>(tick.k + 1)));
+  });
+  ASSERT_EQ(loop.run(integrator, 1000, nullptr), LoopEnd::completed);
+  worst = std::max(worst, std::abs(integrator.state()[0] - expected));
+  // the integrators control the local error: at most about atol + rtol |x| (|x| < 0.01) per
+  // tick, 1000 ticks (measured: BDF 5.7e-8, Adams and Dormand-Prince well below)
+  EXPECT_LT(worst, 1000 * (settings.absolute_tol + settings.relative_tol * 0.01));
+  EXPECT_GT(worst, 0.0);  // a real integration, not a lookup
+  EXPECT_EQ(integrator.stats().reinits, 0);
 }
 
 TEST(TickLoop, StagesRunInOrderAtTheirRates) {

@@ -1,34 +1,49 @@
-// Loop overhead per 100 Hz tick: the TickLoop with its stages and the CVODE advance, on a
+// Loop overhead per 100 Hz tick: the TickLoop with its stages and the integrator advance, on a
 // trivial plant, so what is measured is the machinery, not the aircraft.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
+#include "app/gust_ramp.h"
 #include "app/tick_loop.h"
 
 namespace {
 
 using namespace b747::app;
 
+// x' = u + g(t) - x: u a held 10 Hz command, g a gust-like per-tick signal.
 class Decay : public OdeSystem {
  public:
   double u = 0.0;
+  GustRamp gust;
   int size() const override { return 3; }
-  int derivatives(double, const double* x, double* xdot) noexcept override {
-    for (int i = 0; i < 3; ++i) xdot[i] = u - x[i];
+  int derivatives(double t, const double* x, double* xdot) noexcept override {
+    const b747::aircraft::Gust g = gust.at(t);
+    for (int i = 0; i < 3; ++i) xdot[i] = u + g.velocity_b_mps[i] - x[i];
     return 0;
   }
 };
 
-// range(0): the held input jumps (and the integrator restarts) every N ticks: 10 = the 10 Hz
-// commands alone, 1 = also a new turbulence sample every tick. Stepping across a jump without
-// a restart is not an option: CVODE's error test fails repeatedly at the jump (CV_ERR_FAILURE).
+// range(0): how the per-tick signal acts between ticks. 1 = held, a jump (and a restart) every
+// tick, as the run's turbulence was before it was made continuous; 10 = ramped linearly to the
+// next sample (GustRamp, as the run does now), so the integrator restarts only at the 10 Hz
+// command changes. Stepping across a jump without a restart is not an option: CVODE's error
+// test fails repeatedly at the jump (CV_ERR_FAILURE).
 // range(1): the method, 0 = CVODE BDF, 1 = CVODE Adams, 2 = Dormand–Prince 5(4).
 void BM_TickLoopOverhead(benchmark::State& state) {
-  const int every = static_cast<int>(state.range(0));
+  const bool held = state.range(0) == 1;
   constexpr IntegrationMethod kMethods[] = {IntegrationMethod::bdf, IntegrationMethod::adams,
                                             IntegrationMethod::dopri5};
   const std::int64_t ticks = 30000;  // the 300 s paper flight
+  auto sample = [](std::int64_t k) {
+    b747::aircraft::Gust g;
+    const double a = 0.05 * static_cast<double>(k);
+    g.velocity_b_mps = {std::sin(a), std::cos(1.3 * a), std::sin(0.7 * a)};
+    return g;
+  };
   for (auto _ : state) {
     Decay sys;
+    sys.gust.hold(0.0, sample(0));
     const double x0[3] = {0.0, 0.0, 0.0};
     IntegratorSettings settings;
     settings.relative_tol = 1e-6;
@@ -38,9 +53,17 @@ void BM_TickLoopOverhead(benchmark::State& state) {
     TickLoop loop(0.01);
     double sink = 0.0;
     loop.add_stage("sensors", 1, [&](const Tick& t) { sink += t.x[0]; });
-    loop.add_stage("inputs", every, [&](const Tick& t) {
+    loop.add_stage("commands", 10, [&](const Tick& t) {
       sys.u = (t.k / 10) % 2 == 0 ? 1.0 : -1.0;
       loop.mark_discontinuity();
+    });
+    loop.add_stage("turbulence", 1, [&](const Tick& t) {
+      if (held) {
+        sys.gust.hold(t.t_s, sample(t.k));
+        loop.mark_discontinuity();
+      } else {
+        sys.gust.ramp_to(static_cast<double>(t.k + 1) * 0.01, sample(t.k + 1));
+      }
     });
     loop.run(*integrator, ticks, nullptr);
     benchmark::DoNotOptimize(sink);
@@ -51,7 +74,7 @@ void BM_TickLoopOverhead(benchmark::State& state) {
 }
 BENCHMARK(BM_TickLoopOverhead)
     ->ArgNames({"restart_every", "method"})
-    ->ArgsProduct({{10, 1}, {0, 1, 2}})
+    ->ArgsProduct({{1, 10}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
