@@ -168,14 +168,15 @@ BENCHMARK(BM_OpenLoop300sIntegrator)
 
 // Issue 3's figure: the whole 300 s open-loop run of scenarios/nominal.yaml (light Dryden
 // turbulence, Table 2 sensor noise, the HDF5 log), as `b747sim scenarios/nominal.yaml
-// --set controller.kind=open_loop` flies it (trim and log creation included), with the
-// scenario's integrator (Adams, rtol 1e-6; arg 0 = 1) or Dormand–Prince at the same tolerances
-// (arg 0 = 2).
+// --set controller.kind=open_loop` flies it (trim and log creation included) but without the
+// scenario's classifier, with the scenario's integrator (Adams, rtol 1e-6; arg 0 = 1) or
+// Dormand–Prince at the same tolerances (arg 0 = 2).
 void BM_OpenLoopFlight300s(benchmark::State& state) {
   const std::string method = state.range(0) == 2 ? "dopri5" : "adams";
-  const app::Scenario scenario = app::load_config<app::Scenario>(
+  app::Scenario scenario = app::load_config<app::Scenario>(
       std::string(B747SIM_SOURCE_DIR) + "/scenarios/nominal.yaml",
       {"controller.kind=open_loop", "integrator.method=" + method});
+  scenario.classifier.reset();  // issue 3's flight: plant, turbulence, sensors and log only
   app::RunOptions options;
   options.log_path = (std::filesystem::temp_directory_path() / "b747sim_plant_bench.h5").string();
   options.resolved_yaml = app::to_yaml(scenario);
@@ -186,6 +187,7 @@ void BM_OpenLoopFlight300s(benchmark::State& state) {
   if (run.status != app::RunStatus::completed) state.SkipWithError(run.message.c_str());
   state.counters["rhs_per_tick"] = static_cast<double>(run.integrator.rhs_evaluations) / 30000.0;
   state.counters["steps_per_tick"] = static_cast<double>(run.integrator.steps) / 30000.0;
+  state.counters["error_test_failures_per_tick"] = static_cast<double>(run.integrator.error_test_failures) / 30000.0;
   state.counters["real_time_factor"] =
       benchmark::Counter(300.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }

@@ -34,8 +34,9 @@ class DrydenTurbulence {
   DrydenTurbulence(const TurbulenceParams& params, double wingspan_m, double dt_s,
                    std::uint64_t run_seed);
 
-  // The gust over [t_k, t_k + dt) at true airspeed V_tas_mps and altitude above ground
-  // h_agl_m, then advances the filters to t_k + dt. The first call draws the filter states
+  // The gust sample of this step at true airspeed V_tas_mps and altitude above ground
+  // h_agl_m, then advances the filters by dt. (The app draws it one tick ahead and ramps the
+  // plant's gust linearly between samples: docs/turbulence-sensors.md, "Between ticks".) The first call draws the filter states
   // from their stationary distribution, so statistics hold from t = 0. Rate gusts use the
   // convention p_air = p - p_g (gust.h): q_g = -dw_g/dx, r_g = +dv_g/dx, p_g = dw_g/dy.
   Gust step(double V_tas_mps, double h_agl_m);

@@ -1,4 +1,4 @@
-// Atmospheric disturbance handed to the aerodynamics: the air's own motion, held over a tick.
+// Atmospheric disturbance handed to the aerodynamics: the air's own motion at one instant.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
 // The plant's mutable data and its right-hand side (MuJoCo's mjData / mj_forward). The app owns a
-// Model (const) and a Data, and integrates derivatives() with CVODE; commands and gust are held
-// over each 0.01 s tick.
+// Model (const) and a Data, and integrates derivatives() with CVODE; commands are held over
+// each 0.01 s tick, the gust is ramped linearly between tick samples (app/gust_ramp.h).
 #pragma once
 
 #include <array>

@@ -3,8 +3,8 @@
 //   bdf, adams: SUNDIALS CVODE (cvode_integrator.h), variable-order multistep methods;
 //   dopri5:     the Dormand–Prince 5(4) embedded Runge–Kutta pair (rk_integrator.h).
 // A multistep method must restart (order 1, a fresh step-size estimate) after every
-// discontinuity of the right-hand side; the run has one every tick (a new held gust sample),
-// and that restart is most of CVODE's cost there. A one-step method has no history to lose.
+// discontinuity of the right-hand side; the run has one at every 10 Hz command change and at
+// fault onsets (the gust is continuous, gust_ramp.h). A one-step method has no history to lose.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,6 @@
 // A continuous-time system x' = f(t, x) as the integrator sees it. The plant is one; the tests
-// use small analytic ones. Inputs are held by the system itself between ticks (zero-order hold).
+// use small analytic ones. Inputs are set by the system itself between ticks: held (the plant's
+// commands, a jump at a change) or continuous in t (the plant's gust ramp).
 #pragma once
 
 namespace b747::app {

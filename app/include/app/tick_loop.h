@@ -5,7 +5,7 @@
 //      (the 747 run adds: sensors → classifier → outer loop → inner loop → actuator commands
 //      → faults → log);
 //   2. if a stage marked a discontinuity (new held inputs, a fault onset, a state jump),
-//      the integrator is re-initialised at t_k;
+//      the integrator is re-initialised at t_k (an input continuous in t needs no mark);
 //   3. the plant is integrated from t_k to t_{k+1} with t_{k+1} as a stop time.
 //
 // So the record a stage logs at t_k holds x(t_k) and the inputs applied on [t_k, t_{k+1}).
