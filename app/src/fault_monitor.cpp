@@ -187,8 +187,6 @@ void FaultMonitor::step(double t_s, const aircraft::Outputs& measured, const air
   for (std::size_t i = 0; i < aircraft::kNumControls; ++i) u_[static_cast<Eigen::Index>(i)] = held.values[i];
   classifier_->step(t_s, y_, u_);
   latch(t_s);
-  suspected_ = !latched_.unanticipated() && classifier_->nis_window_full() &&
-               classifier_->nis_window()[explaining_model()] > classifier_->nis_threshold();
   if (!log_) return;
   Channels& ch = *channels_;
   ch.g.begin_sample(t_s);

@@ -122,7 +122,7 @@ struct SpcFlight::Channels {
     cond_r11 = g.add("spc/cond_r11", "1", "max/min |diag R11|");
     slack = g.add("spc/slack", "1", "soft output-constraint slack (scaled)");
     input_set = g.add_int("spc/input_set", "1", "Table 1 input set flying: labels[k]");
-    learning = g.add_int("spc/learning", "1", "1 when the predictor learned this step (0: fault suspected, not classified)");
+    learning = g.add_int("spc/learning", "1", "1 when the predictor learned this step (0: learning gate shut, or the first p samples)");
     dead_inputs = g.add_int("spc/dead_inputs", "1", "bit k set: input k of the flying set is held as dead");
     dead_evidence = g.add("spc/dead_evidence_max", "1", "largest dead-input evidence among inputs still acting");
     g.set_attribute(input_set, "labels", {"nominal", "elevator_lock", "unanticipated"});
@@ -218,8 +218,6 @@ void SpcFlight::step(double t_s, const aircraft::Outputs& measured, const Setpoi
   r_[static_cast<Eigen::Index>(aircraft::index(Output::theta))] = c.theta_ref_rad;
   r_[static_cast<Eigen::Index>(aircraft::index(Output::V_tas))] = c.V_tas_ref_mps;
   r_[static_cast<Eigen::Index>(aircraft::index(Output::beta))] = 0.0;
-  // a plant that has changed but is not classified yet must not pull the model it is flown with
-  active_->spc.set_learning(!(monitor_ && monitor_->fault_suspected()));
   const Eigen::VectorXd& u = active_->spc.step(y_, r_);
   if (const int dead = active_->spc.report().input_declared_dead; dead >= 0 && log_) {
     const SpcInput& input = active_->set.input(dead);

@@ -42,9 +42,6 @@ class FaultMonitor {
 
   // The latched declaration: it holds across rebuilds of the model set.
   fdi::FaultMode mode() const { return latched_; }
-  // The latched mode's model fails its NIS window test (always false once unanticipated is
-  // declared): something has changed that is not classified yet.
-  bool fault_suspected() const { return suspected_; }
   // The label of an anticipated mode (k > 0), as the model set names it.
   const std::string& fault_label(fdi::FaultMode mode) const;
 
@@ -65,7 +62,6 @@ class FaultMonitor {
   double bank_avg_rad_ = 0, V_avg_mps_ = 0, h_avg_m_ = 0, sin_gamma_avg_ = 0;
   Eigen::VectorXd y_, u_;
   fdi::FaultMode latched_{};
-  bool suspected_ = false;
   double elevator_lock_rad_ = 0;  // the lock angle the elevator-lock model estimates
   RunLog* log_;
   std::unique_ptr<Channels> channels_;

@@ -94,8 +94,8 @@ class Spc {
   // If the applied u_{t−1} differed from the last output (e.g. another instance was in
   // control), say so before the next step().
   void set_applied_input(const Eigen::Ref<const Eigen::VectorXd>& u_applied);
-  // Off: the predictor keeps its Ξ₀ (e.g. while a fault is suspected but not yet classified,
-  // so the data of a changed plant do not pull the old model); innovations are still computed.
+  // Off: the predictor keeps its Ξ₀ (e.g. while its user knows the plant is changing and the
+  // data would pull the model away); innovations and the dead-input test still run.
   void set_learning(bool on) { learning_ = on; }
 
   const Eigen::VectorXd& input() const { return u_phys_; }
