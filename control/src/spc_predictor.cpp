@@ -32,7 +32,10 @@ SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& par
   require(params.forgetting > 0.0 && params.forgetting <= 1.0, "SpcPredictor: forgetting in (0, 1]");
   require(params.prior_floor >= 0.0 && params.ridge >= 0.0, "SpcPredictor: floors must be >= 0");
   require(params.growth_ratio_max >= 1.0, "SpcPredictor: growth_ratio_max must be >= 1");
-  W_.setZero(n_, n_ + 1);
+  gain_rows_ = 1 + (params.prior_floor > 0.0 ? 1 : 0) + (params.ridge > 0.0 ? 1 : 0);
+  W_.setZero(n_ + gain_rows_, n_ + 1);
+  gain_.setZero(nr_, gain_rows_);
+  innovations_.setZero(l_, gain_rows_);
   R0_.setZero(n_, n_);
   xiT_.setZero(nr_, l_);
   xi_.setZero(l_, nr_);
@@ -70,12 +73,13 @@ void SpcPredictor::initialise_from_factor(const Eigen::Ref<const Eigen::MatrixXd
                                           double effective_samples) {
   require(R.rows() == n_ && R.cols() == n_, "SpcPredictor: factor must be factor_size() square");
   require(effective_samples > 0.0, "SpcPredictor: effective_samples must be > 0");
-  W_.leftCols(n_) = R.triangularView<Eigen::Lower>();
-  W_.col(n_).setZero();
+  W_.setZero();
+  W_.topLeftCorner(n_, n_) = R.triangularView<Eigen::Lower>();
+  open_gains_ = 0;
   // Column signs are free (R Q = (R S)(S Q) for a diagonal S = ±1); keep the diagonal ≥ 0.
   for (int c = 0; c < n_; ++c)
     if (W_(c, c) < 0.0) W_.col(c) *= -1.0;
-  R0_ = W_.leftCols(n_);
+  R0_ = factor();
   n_eff_ = effective_samples;
   prior_index_ = 0;
   ridge_index_ = 0;
@@ -90,17 +94,29 @@ void SpcPredictor::set_prior_factor(const Eigen::Ref<const Eigen::MatrixXd>& R0)
 
 void SpcPredictor::build_column(const Eigen::Ref<const Eigen::VectorXd>& past_window,
                                 const Eigen::Ref<const Eigen::VectorXd>& y) {
-  auto phi = W_.col(n_);
+  auto phi = W_.col(n_).head(n_);
   phi.head(p_ * q_) = past_window;
   if (params_.estimate_offset) phi(nr_ - 1) = 1.0;
   phi.tail(l_) = y;
 }
 
+void SpcPredictor::open_gain_row() {
+  const auto phi = W_.col(n_).head(n_);
+  auto e = innovations_.col(open_gains_);
+  e = phi.tail(l_);
+  e.noalias() -= xiT_.transpose() * phi.head(nr_);
+  auto last = W_.col(n_).tail(gain_rows_);
+  last.setZero();  // the rows opened before keep only their first n entries
+  last(open_gains_++) = 1.0;
+}
+
 // [scale·R | x] Ω = [R⁺ | 0]: rotation j mixes column j with x to zero x_j. R is lower
-// triangular and x_i = 0 for i < first, so rotation j only touches rows j … n−1.
+// triangular and x_i = 0 for i < first, so rotation j only touches rows j … n−1 (and the gain
+// rows: an open row [aᵀ 0] becomes [aᵀ 0] Ω, whose first n entries are R⁺⁻¹ R a, and e_nᵀ
+// becomes the last row of Ω, R⁺⁻¹ x, since [scale·R | x] = [R⁺ | 0] Ωᵀ).
 void SpcPredictor::sweep(int first, double scale) {
   for (int j = first; j < n_; ++j) {
-    auto rows = W_.bottomRows(n_ - j);
+    auto rows = W_.middleRows(j, n_ + gain_rows_ - j);
     if (scale != 1.0) rows.col(j) *= scale;
     const double b = W_(j, n_);
     if (b == 0.0) continue;
@@ -116,9 +132,10 @@ void SpcPredictor::fold_prior() {
   prior_index_ = (prior_index_ + 1) % n_;
   const double w = std::sqrt(params_.prior_floor * (1.0 - params_.forgetting) * n_);
   if (w == 0.0) return;
-  auto x = W_.col(n_);
+  auto x = W_.col(n_).head(n_);
   x.head(i).setZero();
   x.tail(n_ - i) = w * R0_.col(i).tail(n_ - i);
+  open_gain_row();
   sweep(i, 1.0);
   ++floor_folds_;
 }
@@ -128,8 +145,9 @@ void SpcPredictor::fold_ridge() {
   ridge_index_ = (ridge_index_ + 1) % nr_;
   const double w = std::sqrt(params_.ridge * (1.0 - params_.forgetting) * nr_);
   if (w == 0.0) return;
-  W_.col(n_).setZero();
+  W_.col(n_).head(n_).setZero();
   W_(i, n_) = w;
+  open_gain_row();
   sweep(i, 1.0);
   ++ridge_folds_;
 }
@@ -138,25 +156,46 @@ void SpcPredictor::absorb(const Eigen::Ref<const Eigen::VectorXd>& past_window,
                           const Eigen::Ref<const Eigen::VectorXd>& y) {
   if (!initialised_) throw std::logic_error("SpcPredictor::absorb before initialise");
   require(past_window.size() == p_ * q_ && y.size() == l_, "SpcPredictor::absorb: sizes");
+  W_.bottomRows(gain_rows_).setZero();
   build_column(past_window, y);
+  open_gain_row();
   sweep(0, std::sqrt(params_.forgetting));
   n_eff_ = params_.forgetting * n_eff_ + 1.0;
   if (params_.prior_floor > 0.0) fold_prior();
   if (params_.ridge > 0.0) fold_ridge();
+  update_xi();
 }
 
-// Ξ₀ R11 = R21 ⇔ R11ᵀ Ξ₀ᵀ = R21ᵀ: back substitution on the upper-triangular R11ᵀ, whose rows
-// are the (contiguous) columns of R11. No inverse is formed.
-void SpcPredictor::solve_xi() {
+// With S = R11R11ᵀ and the columns φ_c, y_c of one update, S⁺ = λS + Σ φ_cφ_cᵀ and
+// Ξ₀⁺S⁺ = λΞ₀S + Σ y_cφ_cᵀ, so Ξ₀⁺ = Ξ₀ + Σ e_c k_cᵀ with k_c = S⁺⁻¹φ_c = R11⁺⁻ᵀ (R11⁺⁻¹φ_c): the
+// first n_r entries of gain row c after the last sweep. An error δ in Ξ₀ propagates as
+// δ⁺ = λ δ S S⁺⁻¹, so round-off is forgotten like the data rather than accumulated.
+void SpcPredictor::update_xi() {
+  auto gains = gain_.leftCols(open_gains_);
+  gains = W_.block(n_, 0, open_gains_, nr_).transpose();
+  const auto r11 = W_.topLeftCorner(nr_, nr_).triangularView<Eigen::Lower>();
+  for (int c = 0; c < open_gains_; ++c) {
+    r11.transpose().solveInPlace(gains.col(c));
+    xiT_.noalias() += gains.col(c) * innovations_.col(c).transpose();
+  }
+  open_gains_ = 0;
+}
+
+// Back substitution on the upper-triangular R11ᵀ, whose rows are the (contiguous) columns of
+// R11. No inverse is formed.
+void SpcPredictor::solve_r11_transposed(Eigen::Ref<Eigen::MatrixXd> x) const {
   for (int k = nr_ - 1; k >= 0; --k) {
     const int tail = nr_ - 1 - k;
     const auto r11_col = W_.col(k).segment(k + 1, tail);
     const double pivot = W_(k, k);
-    for (int o = 0; o < l_; ++o) {
-      const double s = W_(nr_ + o, k) - r11_col.dot(xiT_.col(o).segment(k + 1, tail));
-      xiT_(k, o) = s / pivot;
-    }
+    for (Eigen::Index o = 0; o < x.cols(); ++o) x(k, o) = (x(k, o) - r11_col.dot(x.col(o).segment(k + 1, tail))) / pivot;
   }
+}
+
+// Ξ₀ R11 = R21 ⇔ R11ᵀ Ξ₀ᵀ = R21ᵀ.
+void SpcPredictor::solve_xi() {
+  xiT_ = W_.block(nr_, 0, l_, nr_).transpose();
+  solve_r11_transposed(xiT_);
 }
 
 // h_d = Θᵘ_d + Σ_{τ=1..min(d−1,p)} Θʸ_τ h_{d−τ} (Θᵘ_d = 0 for d > p). Storing h_d at block
@@ -180,7 +219,7 @@ void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
 }
 
 void SpcPredictor::refresh_diag_health() {
-  const auto d = W_.leftCols(nr_).diagonal().head(nr_).cwiseAbs();
+  const auto d = W_.topLeftCorner(nr_, nr_).diagonal().cwiseAbs();
   min_diag_ = d.minCoeff();
   const double max_diag = d.maxCoeff();
   cond_estimate_ = min_diag_ > 0.0 ? max_diag / min_diag_ : std::numeric_limits<double>::infinity();
@@ -191,7 +230,9 @@ bool SpcPredictor::refit() { return fit(false); }
 bool SpcPredictor::fit(bool initial) {
   if (!initialised_) throw std::logic_error("SpcPredictor::refit before initialise");
   refresh_diag_health();
-  solve_xi();
+  // The recursive Ξ₀ cannot recover from a non-finite value (a singular R11 on the way); the
+  // direct solve can, once R11 is regular again.
+  if (initial || !xiT_.allFinite()) solve_xi();
   bool finite = xiT_.allFinite();
   if (finite) {
     markov_from(xiT_);

@@ -11,6 +11,12 @@
 // h_d = Θᵘ_d + Σ_τ Θʸ_τ h_{d−τ}, and the free response Γ w_p as a vector recursion that runs the
 // VARX forward with predicted outputs in place of future ones (eqs. 14-16).
 //
+// Ξ₀ is not solved afresh per sample: each column φ_c folded into R moves the least-squares
+// solution by a rank-one term, Ξ₀⁺ = Ξ₀ + e_c k_cᵀ with the a-priori error e_c = y_c − Ξ₀ φ_c
+// and the gain k_c = (R11R11ᵀ)⁻¹φ_c. R11⁻¹φ_c falls out of the rotations (the last row of the
+// sweep's orthogonal factor), so the gains of all the columns of one update cost one triangular
+// solve with one right-hand side per column instead of l (docs/spc.md §1.2).
+//
 // Guards (each switchable): a candidate Ξ₀ is accepted only if finite and, with the growth guard
 // on, its Markov parameters do not grow over the horizon; otherwise the last accepted one is
 // kept. A prior floor folds δ_p(1−λ)·n·r_i r_iᵀ of one column r_i of the initial factor R₀ per
@@ -63,7 +69,7 @@ class SpcPredictor {
   // ((N_p·l) × m, block d−1 = h_d).
   const Eigen::MatrixXd& xi() const { return xi_; }
   const Eigen::MatrixXd& markov() const { return markov_; }
-  auto factor() const { return W_.leftCols(n_); }  // n × n, lower triangular, diagonal ≥ 0
+  auto factor() const { return W_.topLeftCorner(n_, n_); }  // lower triangular, diagonal ≥ 0
   const Eigen::MatrixXd& prior_factor() const { return R0_; }
   // Replace the prior-floor target (e.g. a post-fault factor); n × n lower triangular.
   void set_prior_factor(const Eigen::Ref<const Eigen::MatrixXd>& R0);
@@ -85,9 +91,14 @@ class SpcPredictor {
 
  private:
   void build_column(const Eigen::Ref<const Eigen::VectorXd>& past_window, const Eigen::Ref<const Eigen::VectorXd>& y);
+  // The work column holds the next φ: note its a-priori error and start its gain row.
+  void open_gain_row();
   void sweep(int first, double scale);  // Givens sweep of the work column into R
   void fold_prior();
   void fold_ridge();
+  void update_xi();  // the rank-one Ξ₀ updates of the columns folded since the last one
+  // x ← R11⁻ᵀ x (back substitution on the contiguous columns of R11), for each column of x.
+  void solve_r11_transposed(Eigen::Ref<Eigen::MatrixXd> x) const;
   void solve_xi();
   void markov_from(const Eigen::MatrixXd& xiT);
   void refresh_diag_health();
@@ -97,7 +108,13 @@ class SpcPredictor {
   SpcParams params_;
   bool initialised_ = false;
 
-  Eigen::MatrixXd W_;        // [R | φ]: n × (n+1); the last column is the Givens work column
+  // Rows 0 … n−1: [R | φ], n × (n+1), the last column is the Givens work column. Below them one
+  // gain row per column of an update (data, prior floor, ridge): the rotations applied to R are
+  // applied to them too, which turns e_nᵀ into the last row of the sweep's orthogonal factor.
+  Eigen::MatrixXd W_;
+  int gain_rows_ = 1, open_gains_ = 0;
+  Eigen::MatrixXd gain_;         // regressor_size × gain_rows_: the gains k_c
+  Eigen::MatrixXd innovations_;  // l × gain_rows_: the a-priori errors e_c
   Eigen::MatrixXd R0_;       // prior-floor target
   Eigen::MatrixXd xiT_;      // candidate Ξ₀ᵀ (regressor_size × l)
   Eigen::MatrixXd xi_;       // accepted Ξ₀ (l × regressor_size)
