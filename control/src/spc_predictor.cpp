@@ -1,7 +1,6 @@
 #include "control/spc_predictor.h"
 
 #include <Eigen/Householder>
-#include <Eigen/Jacobi>
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
@@ -14,6 +13,63 @@ namespace {
 
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(what);
+}
+
+// √(a² + b²) without the overflow or underflow of the squares (a forgotten direction of R11 can
+// reach 1e-200); the plain form is the common case.
+double plane_norm(double a, double b) {
+  const double r = std::sqrt(a * a + b * b);
+  return r > 1e-150 && r < 1e150 ? r : std::hypot(a, b);
+}
+
+// Column pair (u, v) ← (u, v)·[c·scale −s·scale; s c]ᵀ over `count` rows, i.e. the rotation
+// applied to [scale·u, v], with the scale folded into the coefficients: one pass, 4 products a row.
+void rotate_pair(double* u, double* v, Eigen::Index count, double c, double s, double scale) {
+  const double cu = c * scale, su = s * scale;
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const double ui = u[i], vi = v[i];
+    u[i] = cu * ui + s * vi;
+    v[i] = c * vi - su * ui;
+  }
+}
+
+// Rows of the register tile of the Markov product (two SSE2 registers of doubles) and its most
+// columns; Θʸ is stored with its rows padded to a multiple of kTileRows.
+constexpr int kTileRows = 4;
+constexpr int kTileCols = 4;
+
+// c = Σ_k a(:, k) b(k, :) for a kTileRows × depth panel of a (column stride a_stride) and a
+// depth × Cols panel of b (column stride b_stride), accumulated in registers. Eigen's GEMM would
+// pack both operands on every call, which at l × (≤ p·l) by (≤ p·l) × m costs about as much as
+// the products.
+template <int Cols>
+Eigen::Matrix<double, kTileRows, Cols> tile_product(const double* a, Eigen::Index a_stride, const double* b,
+                                                    Eigen::Index b_stride, Eigen::Index depth) {
+  using Column = Eigen::Matrix<double, kTileRows, 1>;
+  Eigen::Matrix<double, kTileRows, Cols> c = Eigen::Matrix<double, kTileRows, Cols>::Zero();
+  for (Eigen::Index k = 0; k < depth; ++k) {
+    const Eigen::Map<const Column, Eigen::Aligned16> a_k(a + k * a_stride);
+    for (int j = 0; j < Cols; ++j) c.col(j) += a_k * b[k + j * b_stride];
+  }
+  return c;
+}
+
+template <int Cols>
+void tile_product_into(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
+                       Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
+  const auto c = tile_product<Cols>(a, a_stride, b, b_stride, depth);
+  out = c.topRows(out.rows());
+}
+
+// out (≤ kTileRows × ≤ kTileCols) = the top out.rows() rows of a·b.
+void tile_product(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
+                  Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
+  switch (out.cols()) {
+    case 1: tile_product_into<1>(a, a_stride, b, b_stride, depth, out); break;
+    case 2: tile_product_into<2>(a, a_stride, b, b_stride, depth, out); break;
+    case 3: tile_product_into<3>(a, a_stride, b, b_stride, depth, out); break;
+    default: tile_product_into<4>(a, a_stride, b, b_stride, depth, out); break;
+  }
 }
 
 }  // namespace
@@ -39,8 +95,9 @@ SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& par
   R0_.setZero(n_, n_);
   xiT_.setZero(nr_, l_);
   xi_.setZero(l_, nr_);
-  theta_y_.setZero(l_, p_ * l_);
-  theta_y_accepted_.setZero(l_, p_ * l_);
+  const int padded_rows = (l_ + kTileRows - 1) / kTileRows * kTileRows;
+  theta_y_.setZero(padded_rows, p_ * l_);
+  theta_y_accepted_.setZero(padded_rows, p_ * l_);
   h_work_.setZero(np_ * l_, m_);
   markov_candidate_.setZero(np_ * l_, m_);
   markov_.setZero(np_ * l_, m_);
@@ -115,15 +172,21 @@ void SpcPredictor::open_gain_row() {
 // rows: an open row [aᵀ 0] becomes [aᵀ 0] Ω, whose first n entries are R⁺⁻¹ R a, and e_nᵀ
 // becomes the last row of Ω, R⁺⁻¹ x, since [scale·R | x] = [R⁺ | 0] Ωᵀ).
 void SpcPredictor::sweep(int first, double scale) {
+  const Eigen::Index rows = W_.rows();
   for (int j = first; j < n_; ++j) {
-    auto rows = W_.middleRows(j, n_ + gain_rows_ - j);
-    if (scale != 1.0) rows.col(j) *= scale;
-    const double b = W_(j, n_);
-    if (b == 0.0) continue;
-    Eigen::JacobiRotation<double> G;
-    G.makeGivens(W_(j, j), b);  // [R_jj b] G = [r 0] with r ≥ 0
-    rows.applyOnTheRight(j, n_, G);
-    W_(j, n_) = 0.0;
+    double* u = &W_(j, j);
+    double* v = &W_(j, n_);
+    const Eigen::Index below = rows - j - 1;
+    if (v[0] == 0.0) {
+      if (scale != 1.0) W_.col(j).tail(below + 1) *= scale;
+      continue;
+    }
+    // c = a/r, s = b/r with [a b] = [scale·R_jj x_j] gives [a b]·[c −s; s c] = [r 0], r ≥ 0.
+    const double a = scale * u[0], b = v[0];
+    const double r = plane_norm(a, b);
+    rotate_pair(u + 1, v + 1, below, a / r, b / r, scale);
+    u[0] = r;
+    v[0] = 0.0;
   }
 }
 
@@ -204,15 +267,20 @@ void SpcPredictor::solve_xi() {
 void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
   // Lag τ multiplies block p − τ of w_p (oldest first); Θʸ_τ are its last l columns.
   for (int tau = 1; tau <= p_; ++tau)
-    theta_y_.middleCols((tau - 1) * l_, l_) =
-        xiT.middleRows((p_ - tau) * q_ + m_, l_).transpose();
+    theta_y_.block(0, (tau - 1) * l_, l_, l_) = xiT.middleRows((p_ - tau) * q_ + m_, l_).transpose();
   for (int d = 1; d <= np_; ++d) {
     auto h = h_work_.middleRows((np_ - d) * l_, l_);
     const int lags = std::min(d - 1, p_);
-    if (lags > 0)
-      h.noalias() = theta_y_.leftCols(lags * l_) * h_work_.middleRows((np_ - d + 1) * l_, lags * l_);
-    else
+    if (lags > 0) {
+      const double* b = &h_work_((np_ - d + 1) * l_, 0);
+      for (int r = 0; r < l_; r += kTileRows)
+        for (int c = 0; c < m_; c += kTileCols)
+          tile_product(&theta_y_(r, 0), theta_y_.outerStride(), b + c * h_work_.outerStride(),
+                       h_work_.outerStride(), lags * l_,
+                       h.block(r, c, std::min(kTileRows, l_ - r), std::min(kTileCols, m_ - c)));
+    } else {
       h.setZero();
+    }
     if (d <= p_) h += xiT.middleRows((p_ - d) * q_, m_).transpose();
     markov_candidate_.middleRows((d - 1) * l_, l_) = h;
   }
@@ -279,7 +347,7 @@ void SpcPredictor::free_response(const Eigen::Ref<const Eigen::VectorXd>& window
   for (int r = 1; r <= np_; ++r) {
     auto y_next = y_future_.segment((np_ - r) * l_, l_);
     const int recent = std::min(r, p_);
-    y_next.noalias() = theta_y_accepted_.leftCols(recent * l_) * y_future_.segment((np_ - r + 1) * l_, recent * l_);
+    y_next.noalias() = theta_y_accepted_.topLeftCorner(l_, recent * l_) * y_future_.segment((np_ - r + 1) * l_, recent * l_);
     if (r < p_) y_next.noalias() += xi_.leftCols((p_ - r) * q_) * window.segment((r - 1) * q_, (p_ - r) * q_);
     if (params_.estimate_offset) y_next += xi_.col(nr_ - 1);
     y_free.segment((r - 1) * l_, l_) = y_next;

@@ -141,6 +141,35 @@ TEST(SpcPredictor, XiIsTheLeastSquaresSolution) {
   }
 }
 
+// Ξ₀ is carried by rank-one updates; after thousands of them (data, prior floor and ridge
+// columns) it must still be the least-squares solution of the current factor, R21 R11⁻¹.
+TEST(SpcPredictor, RecursiveXiEqualsTheDirectSolveOfTheFactor) {
+  Normal normal(13);
+  const int m = 3, l = 4, p = 10, j = 400, updates = 3000;
+  InnovationPlant plant = test::stable_plant(6, m, l, 0.9, 0.9, normal);
+  plant.noise_std = 0.1;
+  const Record rec = simulate_open_loop(plant, j + p + updates, 1.0, normal);
+  for (double lambda : {0.99, 1.0}) {
+    SpcParams params = predictor_params(p, 10, lambda);
+    params.prior_floor = 0.1;
+    params.ridge = 1e-3;
+    SpcPredictor predictor(m, l, params);
+    predictor.initialise(rec.u.leftCols(j + p), rec.y.leftCols(j + p));
+    for (int k = 0; k < updates; ++k) {
+      const int t = j + p + k;
+      ASSERT_TRUE(predictor.update(past_window(rec, t, p), rec.y.col(t)));
+    }
+    const int nr = predictor.regressor_size();
+    const MatrixXd R = predictor.factor();
+    const MatrixXd xi_direct = R.topLeftCorner(nr, nr)
+                                   .triangularView<Eigen::Lower>()
+                                   .transpose()
+                                   .solve(R.bottomLeftCorner(l, nr).transpose())
+                                   .transpose();
+    EXPECT_LT(relative_error(predictor.xi(), xi_direct), 1e-12) << "lambda " << lambda;
+  }
+}
+
 // Ξ₀ of the plant: lag τ block (at position p − τ) is C Ã^{τ−1} [B K].
 MatrixXd true_xi(const InnovationPlant& plant, int p) {
   const int m = plant.num_inputs(), l = plant.num_outputs(), q = m + l;

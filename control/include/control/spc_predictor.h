@@ -118,7 +118,7 @@ class SpcPredictor {
   Eigen::MatrixXd R0_;       // prior-floor target
   Eigen::MatrixXd xiT_;      // candidate Ξ₀ᵀ (regressor_size × l)
   Eigen::MatrixXd xi_;       // accepted Ξ₀ (l × regressor_size)
-  Eigen::MatrixXd theta_y_;           // [Θʸ_1 … Θʸ_p] of the candidate (l × p·l)
+  Eigen::MatrixXd theta_y_;  // [Θʸ_1 … Θʸ_p] of the candidate (l × p·l), rows padded with zeros
   Eigen::MatrixXd theta_y_accepted_;  // the same of the accepted Ξ₀
   Eigen::MatrixXd h_work_;            // (N_p·l) × m, h_d at block N_p − d
   Eigen::MatrixXd markov_candidate_, markov_;
