@@ -72,6 +72,50 @@ void tile_product(const double* a, Eigen::Index a_stride, const double* b, Eigen
   }
 }
 
+// Rows of x solved together in the back substitution below.
+constexpr int kPanel = 4;
+
+// x ← L⁻ᵀ x for Rhs columns of x (column stride xs), L the n × n lower-triangular matrix at `L`
+// (column stride ls). By panels of kPanel rows, from the bottom: the sums of a panel over the
+// rows already solved are a register-tiled product with kPanel·Rhs independent accumulators
+// (row by row, the solve is one serial chain of dot products); the panel itself is then solved
+// directly.
+template <int Rhs>
+void solve_lower_transposed(const double* L, Eigen::Index ls, double* x, Eigen::Index xs, int n) {
+  using Pair = Eigen::Matrix<double, 2, 1>;
+  int end = n;  // rows [end, n) are solved
+  int width = n % kPanel == 0 ? kPanel : n % kPanel;  // only the bottom panel may be narrower
+  while (end > 0) {
+    const int begin = end - width;
+    Pair acc[kPanel][Rhs];
+    for (auto& row : acc)
+      for (auto& a : row) a.setZero();
+    int j = end;
+    if (width == kPanel) {  // the bottom panel has no solved rows below it
+      for (; j + 2 <= n; j += 2) {
+        Pair xj[Rhs];
+        for (int c = 0; c < Rhs; ++c) xj[c] = Eigen::Map<const Pair>(x + c * xs + j);
+        for (int i = 0; i < kPanel; ++i) {
+          const Eigen::Map<const Pair> l_ji(L + (begin + i) * ls + j);
+          for (int c = 0; c < Rhs; ++c) acc[i][c] += l_ji.cwiseProduct(xj[c]);
+        }
+      }
+    }
+    for (int i = width - 1; i >= 0; --i) {
+      const double* l_i = L + (begin + i) * ls;
+      for (int c = 0; c < Rhs; ++c) {
+        double* x_c = x + c * xs;
+        double sum = acc[i][c].sum();
+        if (j < n) sum += l_i[j] * x_c[j];
+        for (int k = begin + i + 1; k < end; ++k) sum += l_i[k] * x_c[k];
+        x_c[begin + i] = (x_c[begin + i] - sum) / l_i[begin + i];
+      }
+    }
+    end = begin;
+    width = kPanel;
+  }
+}
+
 }  // namespace
 
 SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& params)
@@ -236,23 +280,18 @@ void SpcPredictor::absorb(const Eigen::Ref<const Eigen::VectorXd>& past_window,
 void SpcPredictor::update_xi() {
   auto gains = gain_.leftCols(open_gains_);
   gains = W_.block(n_, 0, open_gains_, nr_).transpose();
-  const auto r11 = W_.topLeftCorner(nr_, nr_).triangularView<Eigen::Lower>();
-  for (int c = 0; c < open_gains_; ++c) {
-    r11.transpose().solveInPlace(gains.col(c));
-    xiT_.noalias() += gains.col(c) * innovations_.col(c).transpose();
-  }
+  solve_r11_transposed(gains);
+  for (int c = 0; c < open_gains_; ++c) xiT_.noalias() += gains.col(c) * innovations_.col(c).transpose();
   open_gains_ = 0;
 }
 
 // Back substitution on the upper-triangular R11ᵀ, whose rows are the (contiguous) columns of
-// R11. No inverse is formed.
+// R11, two right-hand sides at a time. No inverse is formed.
 void SpcPredictor::solve_r11_transposed(Eigen::Ref<Eigen::MatrixXd> x) const {
-  for (int k = nr_ - 1; k >= 0; --k) {
-    const int tail = nr_ - 1 - k;
-    const auto r11_col = W_.col(k).segment(k + 1, tail);
-    const double pivot = W_(k, k);
-    for (Eigen::Index o = 0; o < x.cols(); ++o) x(k, o) = (x(k, o) - r11_col.dot(x.col(o).segment(k + 1, tail))) / pivot;
-  }
+  Eigen::Index c = 0;
+  for (; c + 2 <= x.cols(); c += 2)
+    solve_lower_transposed<2>(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_);
+  if (c < x.cols()) solve_lower_transposed<1>(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_);
 }
 
 // Ξ₀ R11 = R21 ⇔ R11ᵀ Ξ₀ᵀ = R21ᵀ.
