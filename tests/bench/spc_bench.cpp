@@ -1,6 +1,7 @@
 // Per-step cost of the SPC at the paper's sizes (l = 7, p = 20, N_c = 5; m = 4, 7; N_p = 20, 50),
-// by part: the eq. 17 Givens update (with the prior-floor fold), the Ξ₀ triangular solve, Ξ₀ +
-// Markov parameters + growth guard (refit), the free response, and the whole step. Also the
+// by part: the eq. 17 update (Givens sweeps of the data column and the prior-floor fold, and the
+// rank-one Ξ₀ updates they imply), Markov parameters + growth guard (refit), the free response,
+// and the whole step. Also the
 // recursive update against a batch Householder RQ of j = 1000 columns. docs/spc.md §4 has the
 // figures and the command.
 //
@@ -188,19 +189,10 @@ void BM_SpcGivensUpdate(benchmark::State& state) {
     setup.predictor.absorb(setup.windows[i], setup.data.y.col(kColumns + kPast + static_cast<int>(i)));
     benchmark::ClobberMemory();
   }
-  state.SetLabel("n = " + std::to_string(setup.predictor.factor_size()) + ", with prior-floor fold");
+  state.SetLabel("n = " + std::to_string(setup.predictor.factor_size()) + ", with prior-floor fold and Ξ₀");
 }
 
-void BM_SpcXiSolve(benchmark::State& state) {  // refit at N_p = 1: the triangular solve alone
-  const int m = static_cast<int>(state.range(0));
-  PredictorSetup setup(m, 1, 1);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(setup.predictor.refit());
-    benchmark::ClobberMemory();
-  }
-}
-
-void BM_SpcRefit(benchmark::State& state) {  // Ξ₀ solve + Markov parameters + growth guard
+void BM_SpcRefit(benchmark::State& state) {  // Markov parameters + growth guard
   const int m = static_cast<int>(state.range(0)), np = static_cast<int>(state.range(1));
   PredictorSetup setup(m, np, 1);
   for (auto _ : state) {
@@ -243,7 +235,6 @@ void part_sizes(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(BM_SpcGivensUpdate)->Arg(4)->Arg(7)->ArgName("m")->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SpcXiSolve)->Arg(4)->Arg(7)->ArgName("m")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpcRefit)->Apply(part_sizes)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpcFreeResponse)->Apply(part_sizes)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpcBatchRq)->Arg(4)->Arg(7)->ArgName("m")->Unit(benchmark::kMicrosecond);
