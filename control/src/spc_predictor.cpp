@@ -1,7 +1,6 @@
 #include "control/spc_predictor.h"
 
 #include <Eigen/Householder>
-#include <Eigen/Jacobi>
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
@@ -14,6 +13,107 @@ namespace {
 
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(what);
+}
+
+// √(a² + b²) without the overflow or underflow of the squares (a forgotten direction of R11 can
+// reach 1e-200); the plain form is the common case.
+double plane_norm(double a, double b) {
+  const double r = std::sqrt(a * a + b * b);
+  return r > 1e-150 && r < 1e150 ? r : std::hypot(a, b);
+}
+
+// Column pair (u, v) ← (u, v)·[c·scale −s·scale; s c]ᵀ over `count` rows, i.e. the rotation
+// applied to [scale·u, v], with the scale folded into the coefficients: one pass, 4 products a row.
+void rotate_pair(double* u, double* v, Eigen::Index count, double c, double s, double scale) {
+  const double cu = c * scale, su = s * scale;
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const double ui = u[i], vi = v[i];
+    u[i] = cu * ui + s * vi;
+    v[i] = c * vi - su * ui;
+  }
+}
+
+// Rows of the register tile of the Markov product (two SSE2 registers of doubles) and its most
+// columns; Θʸ is stored with its rows padded to a multiple of kTileRows.
+constexpr int kTileRows = 4;
+constexpr int kTileCols = 4;
+
+// c = Σ_k a(:, k) b(k, :) for a kTileRows × depth panel of a (column stride a_stride) and a
+// depth × Cols panel of b (column stride b_stride), accumulated in registers. Eigen's GEMM would
+// pack both operands on every call, which at l × (≤ p·l) by (≤ p·l) × m costs about as much as
+// the products.
+template <int Cols>
+Eigen::Matrix<double, kTileRows, Cols> tile_product(const double* a, Eigen::Index a_stride, const double* b,
+                                                    Eigen::Index b_stride, Eigen::Index depth) {
+  using Column = Eigen::Matrix<double, kTileRows, 1>;
+  Eigen::Matrix<double, kTileRows, Cols> c = Eigen::Matrix<double, kTileRows, Cols>::Zero();
+  for (Eigen::Index k = 0; k < depth; ++k) {
+    const Eigen::Map<const Column, Eigen::Aligned16> a_k(a + k * a_stride);
+    for (int j = 0; j < Cols; ++j) c.col(j) += a_k * b[k + j * b_stride];
+  }
+  return c;
+}
+
+template <int Cols>
+void tile_product_into(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
+                       Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
+  const auto c = tile_product<Cols>(a, a_stride, b, b_stride, depth);
+  out = c.topRows(out.rows());
+}
+
+// out (≤ kTileRows × ≤ kTileCols) = the top out.rows() rows of a·b.
+void tile_product(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
+                  Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
+  switch (out.cols()) {
+    case 1: tile_product_into<1>(a, a_stride, b, b_stride, depth, out); break;
+    case 2: tile_product_into<2>(a, a_stride, b, b_stride, depth, out); break;
+    case 3: tile_product_into<3>(a, a_stride, b, b_stride, depth, out); break;
+    default: tile_product_into<4>(a, a_stride, b, b_stride, depth, out); break;
+  }
+}
+
+// Rows of x solved together in the back substitution below.
+constexpr int kPanel = 4;
+
+// x ← L⁻ᵀ x for Rhs columns of x (column stride xs), L the n × n lower-triangular matrix at `L`
+// (column stride ls). By panels of kPanel rows, from the bottom: the sums of a panel over the
+// rows already solved are a register-tiled product with kPanel·Rhs independent accumulators
+// (row by row, the solve is one serial chain of dot products); the panel itself is then solved
+// directly.
+template <int Rhs>
+void solve_lower_transposed(const double* L, Eigen::Index ls, double* x, Eigen::Index xs, int n) {
+  using Pair = Eigen::Matrix<double, 2, 1>;
+  int end = n;  // rows [end, n) are solved
+  int width = n % kPanel == 0 ? kPanel : n % kPanel;  // only the bottom panel may be narrower
+  while (end > 0) {
+    const int begin = end - width;
+    Pair acc[kPanel][Rhs];
+    for (auto& row : acc)
+      for (auto& a : row) a.setZero();
+    int j = end;
+    if (width == kPanel) {  // the bottom panel has no solved rows below it
+      for (; j + 2 <= n; j += 2) {
+        Pair xj[Rhs];
+        for (int c = 0; c < Rhs; ++c) xj[c] = Eigen::Map<const Pair>(x + c * xs + j);
+        for (int i = 0; i < kPanel; ++i) {
+          const Eigen::Map<const Pair> l_ji(L + (begin + i) * ls + j);
+          for (int c = 0; c < Rhs; ++c) acc[i][c] += l_ji.cwiseProduct(xj[c]);
+        }
+      }
+    }
+    for (int i = width - 1; i >= 0; --i) {
+      const double* l_i = L + (begin + i) * ls;
+      for (int c = 0; c < Rhs; ++c) {
+        double* x_c = x + c * xs;
+        double sum = acc[i][c].sum();
+        if (j < n) sum += l_i[j] * x_c[j];
+        for (int k = begin + i + 1; k < end; ++k) sum += l_i[k] * x_c[k];
+        x_c[begin + i] = (x_c[begin + i] - sum) / l_i[begin + i];
+      }
+    }
+    end = begin;
+    width = kPanel;
+  }
 }
 
 }  // namespace
@@ -32,12 +132,16 @@ SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& par
   require(params.forgetting > 0.0 && params.forgetting <= 1.0, "SpcPredictor: forgetting in (0, 1]");
   require(params.prior_floor >= 0.0 && params.ridge >= 0.0, "SpcPredictor: floors must be >= 0");
   require(params.growth_ratio_max >= 1.0, "SpcPredictor: growth_ratio_max must be >= 1");
-  W_.setZero(n_, n_ + 1);
+  gain_rows_ = 1 + (params.prior_floor > 0.0 ? 1 : 0) + (params.ridge > 0.0 ? 1 : 0);
+  W_.setZero(n_ + gain_rows_, n_ + 1);
+  gain_.setZero(nr_, gain_rows_);
+  innovations_.setZero(l_, gain_rows_);
   R0_.setZero(n_, n_);
   xiT_.setZero(nr_, l_);
   xi_.setZero(l_, nr_);
-  theta_y_.setZero(l_, p_ * l_);
-  theta_y_accepted_.setZero(l_, p_ * l_);
+  const int padded_rows = (l_ + kTileRows - 1) / kTileRows * kTileRows;
+  theta_y_.setZero(padded_rows, p_ * l_);
+  theta_y_accepted_.setZero(padded_rows, p_ * l_);
   h_work_.setZero(np_ * l_, m_);
   markov_candidate_.setZero(np_ * l_, m_);
   markov_.setZero(np_ * l_, m_);
@@ -70,12 +174,13 @@ void SpcPredictor::initialise_from_factor(const Eigen::Ref<const Eigen::MatrixXd
                                           double effective_samples) {
   require(R.rows() == n_ && R.cols() == n_, "SpcPredictor: factor must be factor_size() square");
   require(effective_samples > 0.0, "SpcPredictor: effective_samples must be > 0");
-  W_.leftCols(n_) = R.triangularView<Eigen::Lower>();
-  W_.col(n_).setZero();
+  W_.setZero();
+  W_.topLeftCorner(n_, n_) = R.triangularView<Eigen::Lower>();
+  open_gains_ = 0;
   // Column signs are free (R Q = (R S)(S Q) for a diagonal S = ±1); keep the diagonal ≥ 0.
   for (int c = 0; c < n_; ++c)
     if (W_(c, c) < 0.0) W_.col(c) *= -1.0;
-  R0_ = W_.leftCols(n_);
+  R0_ = factor();
   n_eff_ = effective_samples;
   prior_index_ = 0;
   ridge_index_ = 0;
@@ -90,24 +195,42 @@ void SpcPredictor::set_prior_factor(const Eigen::Ref<const Eigen::MatrixXd>& R0)
 
 void SpcPredictor::build_column(const Eigen::Ref<const Eigen::VectorXd>& past_window,
                                 const Eigen::Ref<const Eigen::VectorXd>& y) {
-  auto phi = W_.col(n_);
+  auto phi = W_.col(n_).head(n_);
   phi.head(p_ * q_) = past_window;
   if (params_.estimate_offset) phi(nr_ - 1) = 1.0;
   phi.tail(l_) = y;
 }
 
+void SpcPredictor::open_gain_row() {
+  const auto phi = W_.col(n_).head(n_);
+  auto e = innovations_.col(open_gains_);
+  e = phi.tail(l_);
+  e.noalias() -= xiT_.transpose() * phi.head(nr_);
+  auto last = W_.col(n_).tail(gain_rows_);
+  last.setZero();  // the rows opened before keep only their first n entries
+  last(open_gains_++) = 1.0;
+}
+
 // [scale·R | x] Ω = [R⁺ | 0]: rotation j mixes column j with x to zero x_j. R is lower
-// triangular and x_i = 0 for i < first, so rotation j only touches rows j … n−1.
+// triangular and x_i = 0 for i < first, so rotation j only touches rows j … n−1 (and the gain
+// rows: an open row [aᵀ 0] becomes [aᵀ 0] Ω, whose first n entries are R⁺⁻¹ R a, and e_nᵀ
+// becomes the last row of Ω, R⁺⁻¹ x, since [scale·R | x] = [R⁺ | 0] Ωᵀ).
 void SpcPredictor::sweep(int first, double scale) {
+  const Eigen::Index rows = W_.rows();
   for (int j = first; j < n_; ++j) {
-    auto rows = W_.bottomRows(n_ - j);
-    if (scale != 1.0) rows.col(j) *= scale;
-    const double b = W_(j, n_);
-    if (b == 0.0) continue;
-    Eigen::JacobiRotation<double> G;
-    G.makeGivens(W_(j, j), b);  // [R_jj b] G = [r 0] with r ≥ 0
-    rows.applyOnTheRight(j, n_, G);
-    W_(j, n_) = 0.0;
+    double* u = &W_(j, j);
+    double* v = &W_(j, n_);
+    const Eigen::Index below = rows - j - 1;
+    if (v[0] == 0.0) {
+      if (scale != 1.0) W_.col(j).tail(below + 1) *= scale;
+      continue;
+    }
+    // c = a/r, s = b/r with [a b] = [scale·R_jj x_j] gives [a b]·[c −s; s c] = [r 0], r ≥ 0.
+    const double a = scale * u[0], b = v[0];
+    const double r = plane_norm(a, b);
+    rotate_pair(u + 1, v + 1, below, a / r, b / r, scale);
+    u[0] = r;
+    v[0] = 0.0;
   }
 }
 
@@ -116,9 +239,10 @@ void SpcPredictor::fold_prior() {
   prior_index_ = (prior_index_ + 1) % n_;
   const double w = std::sqrt(params_.prior_floor * (1.0 - params_.forgetting) * n_);
   if (w == 0.0) return;
-  auto x = W_.col(n_);
+  auto x = W_.col(n_).head(n_);
   x.head(i).setZero();
   x.tail(n_ - i) = w * R0_.col(i).tail(n_ - i);
+  open_gain_row();
   sweep(i, 1.0);
   ++floor_folds_;
 }
@@ -128,8 +252,9 @@ void SpcPredictor::fold_ridge() {
   ridge_index_ = (ridge_index_ + 1) % nr_;
   const double w = std::sqrt(params_.ridge * (1.0 - params_.forgetting) * nr_);
   if (w == 0.0) return;
-  W_.col(n_).setZero();
+  W_.col(n_).head(n_).setZero();
   W_(i, n_) = w;
+  open_gain_row();
   sweep(i, 1.0);
   ++ridge_folds_;
 }
@@ -138,25 +263,41 @@ void SpcPredictor::absorb(const Eigen::Ref<const Eigen::VectorXd>& past_window,
                           const Eigen::Ref<const Eigen::VectorXd>& y) {
   if (!initialised_) throw std::logic_error("SpcPredictor::absorb before initialise");
   require(past_window.size() == p_ * q_ && y.size() == l_, "SpcPredictor::absorb: sizes");
+  W_.bottomRows(gain_rows_).setZero();
   build_column(past_window, y);
+  open_gain_row();
   sweep(0, std::sqrt(params_.forgetting));
   n_eff_ = params_.forgetting * n_eff_ + 1.0;
   if (params_.prior_floor > 0.0) fold_prior();
   if (params_.ridge > 0.0) fold_ridge();
+  update_xi();
 }
 
-// Ξ₀ R11 = R21 ⇔ R11ᵀ Ξ₀ᵀ = R21ᵀ: back substitution on the upper-triangular R11ᵀ, whose rows
-// are the (contiguous) columns of R11. No inverse is formed.
+// With S = R11R11ᵀ and the columns φ_c, y_c of one update, S⁺ = λS + Σ φ_cφ_cᵀ and
+// Ξ₀⁺S⁺ = λΞ₀S + Σ y_cφ_cᵀ, so Ξ₀⁺ = Ξ₀ + Σ e_c k_cᵀ with k_c = S⁺⁻¹φ_c = R11⁺⁻ᵀ (R11⁺⁻¹φ_c): the
+// first n_r entries of gain row c after the last sweep. An error δ in Ξ₀ propagates as
+// δ⁺ = λ δ S S⁺⁻¹, so round-off is forgotten like the data rather than accumulated.
+void SpcPredictor::update_xi() {
+  auto gains = gain_.leftCols(open_gains_);
+  gains = W_.block(n_, 0, open_gains_, nr_).transpose();
+  solve_r11_transposed(gains);
+  for (int c = 0; c < open_gains_; ++c) xiT_.noalias() += gains.col(c) * innovations_.col(c).transpose();
+  open_gains_ = 0;
+}
+
+// Back substitution on the upper-triangular R11ᵀ, whose rows are the (contiguous) columns of
+// R11, two right-hand sides at a time. No inverse is formed.
+void SpcPredictor::solve_r11_transposed(Eigen::Ref<Eigen::MatrixXd> x) const {
+  Eigen::Index c = 0;
+  for (; c + 2 <= x.cols(); c += 2)
+    solve_lower_transposed<2>(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_);
+  if (c < x.cols()) solve_lower_transposed<1>(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_);
+}
+
+// Ξ₀ R11 = R21 ⇔ R11ᵀ Ξ₀ᵀ = R21ᵀ.
 void SpcPredictor::solve_xi() {
-  for (int k = nr_ - 1; k >= 0; --k) {
-    const int tail = nr_ - 1 - k;
-    const auto r11_col = W_.col(k).segment(k + 1, tail);
-    const double pivot = W_(k, k);
-    for (int o = 0; o < l_; ++o) {
-      const double s = W_(nr_ + o, k) - r11_col.dot(xiT_.col(o).segment(k + 1, tail));
-      xiT_(k, o) = s / pivot;
-    }
-  }
+  xiT_ = W_.block(nr_, 0, l_, nr_).transpose();
+  solve_r11_transposed(xiT_);
 }
 
 // h_d = Θᵘ_d + Σ_{τ=1..min(d−1,p)} Θʸ_τ h_{d−τ} (Θᵘ_d = 0 for d > p). Storing h_d at block
@@ -165,22 +306,27 @@ void SpcPredictor::solve_xi() {
 void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
   // Lag τ multiplies block p − τ of w_p (oldest first); Θʸ_τ are its last l columns.
   for (int tau = 1; tau <= p_; ++tau)
-    theta_y_.middleCols((tau - 1) * l_, l_) =
-        xiT.middleRows((p_ - tau) * q_ + m_, l_).transpose();
+    theta_y_.block(0, (tau - 1) * l_, l_, l_) = xiT.middleRows((p_ - tau) * q_ + m_, l_).transpose();
   for (int d = 1; d <= np_; ++d) {
     auto h = h_work_.middleRows((np_ - d) * l_, l_);
     const int lags = std::min(d - 1, p_);
-    if (lags > 0)
-      h.noalias() = theta_y_.leftCols(lags * l_) * h_work_.middleRows((np_ - d + 1) * l_, lags * l_);
-    else
+    if (lags > 0) {
+      const double* b = &h_work_((np_ - d + 1) * l_, 0);
+      for (int r = 0; r < l_; r += kTileRows)
+        for (int c = 0; c < m_; c += kTileCols)
+          tile_product(&theta_y_(r, 0), theta_y_.outerStride(), b + c * h_work_.outerStride(),
+                       h_work_.outerStride(), lags * l_,
+                       h.block(r, c, std::min(kTileRows, l_ - r), std::min(kTileCols, m_ - c)));
+    } else {
       h.setZero();
+    }
     if (d <= p_) h += xiT.middleRows((p_ - d) * q_, m_).transpose();
     markov_candidate_.middleRows((d - 1) * l_, l_) = h;
   }
 }
 
 void SpcPredictor::refresh_diag_health() {
-  const auto d = W_.leftCols(nr_).diagonal().head(nr_).cwiseAbs();
+  const auto d = W_.topLeftCorner(nr_, nr_).diagonal().cwiseAbs();
   min_diag_ = d.minCoeff();
   const double max_diag = d.maxCoeff();
   cond_estimate_ = min_diag_ > 0.0 ? max_diag / min_diag_ : std::numeric_limits<double>::infinity();
@@ -191,7 +337,9 @@ bool SpcPredictor::refit() { return fit(false); }
 bool SpcPredictor::fit(bool initial) {
   if (!initialised_) throw std::logic_error("SpcPredictor::refit before initialise");
   refresh_diag_health();
-  solve_xi();
+  // The recursive Ξ₀ cannot recover from a non-finite value (a singular R11 on the way); the
+  // direct solve can, once R11 is regular again.
+  if (initial || !xiT_.allFinite()) solve_xi();
   bool finite = xiT_.allFinite();
   if (finite) {
     markov_from(xiT_);
@@ -238,7 +386,7 @@ void SpcPredictor::free_response(const Eigen::Ref<const Eigen::VectorXd>& window
   for (int r = 1; r <= np_; ++r) {
     auto y_next = y_future_.segment((np_ - r) * l_, l_);
     const int recent = std::min(r, p_);
-    y_next.noalias() = theta_y_accepted_.leftCols(recent * l_) * y_future_.segment((np_ - r + 1) * l_, recent * l_);
+    y_next.noalias() = theta_y_accepted_.topLeftCorner(l_, recent * l_) * y_future_.segment((np_ - r + 1) * l_, recent * l_);
     if (r < p_) y_next.noalias() += xi_.leftCols((p_ - r) * q_) * window.segment((r - 1) * q_, (p_ - r) * q_);
     if (params_.estimate_offset) y_next += xi_.col(nr_ - 1);
     y_free.segment((r - 1) * l_, l_) = y_next;
