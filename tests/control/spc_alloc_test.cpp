@@ -16,7 +16,9 @@ namespace {
 using test_alloc::AllocationCounter;
 
 // The production sizes (m = 4 and 7, l = 7, p = 20, N_c = 5, N_p = 50) with every guard on,
-// soft output bounds, held and previewed references, a limit change (relaxation), observe().
+// soft output bounds, held and previewed references, a limit change (relaxation), observe(),
+// the learning gate, and the dead-input test armed by a reset from flown data with thresholds
+// low enough that it declares (and re-places) a stuck input while the count runs.
 TEST(SpcAlloc, StepDoesNotAllocate) {
   using Eigen::MatrixXd;
   using Eigen::VectorXd;
@@ -35,6 +37,12 @@ TEST(SpcAlloc, StepDoesNotAllocate) {
     params.output_weight = {1, 10, 0, 0.5, 0, 4, 0};
     params.input_weight.assign(m, 1e-3);
     params.input_rate_weight.assign(m, 1.0);
+    params.learning_gate_innovation = 20.0;
+    params.learning_gate_hold = 5;
+    params.learning_delay = 5;
+    params.dead_input_window = 10;
+    params.dead_input_evidence = 1.0;
+    params.dead_input_share = 0.0;
     SpcOperatingPoint op{std::vector<double>(m, 0.0), std::vector<double>(m, 1.0), std::vector<double>(l, 0.0),
                          std::vector<double>(l, 1.0)};
     Spc spc(m, l, params, op);
@@ -46,6 +54,7 @@ TEST(SpcAlloc, StepDoesNotAllocate) {
       plant.advance(U.col(k), e);
     }
     spc.initialise(U, Y);
+    spc.reset(U.rightCols(params.past_horizon), Y.rightCols(params.past_horizon));  // arms the test
     const VectorXd wide = VectorXd::Constant(m, 2.0), narrow = VectorXd::Constant(m, 0.1);
     const VectorXd rate = VectorXd::Constant(m, 0.2);
     const VectorXd minus_narrow = -narrow, minus_rate = -rate;  // no temporaries while counting
@@ -56,6 +65,7 @@ TEST(SpcAlloc, StepDoesNotAllocate) {
     VectorXd r = VectorXd::Zero(l), e(l), y(l);
     MatrixXd r_future = MatrixXd::Zero(l, 50);
     const VectorXd u_observed = VectorXd::Zero(m);
+    VectorXd u_plant(m);
 
     AllocationCounter counter;
     for (int k = 0; k < 120; ++k) {
@@ -68,13 +78,17 @@ TEST(SpcAlloc, StepDoesNotAllocate) {
       if (k == 60) spc.set_input_limits(minus_narrow, narrow, minus_rate, rate);  // a fault shrinks the box
       const VectorXd& u = k % 3 == 0 ? spc.step_preview(y, r_future) : spc.step(y, r);
       counter.pause();
-      plant.advance(u, e);
+      u_plant = u;
+      if (k >= 20) u_plant(0) = 1.5;  // input 0 sticks: the test declares it dead
+      plant.advance(u_plant, e);
       counter.resume();
     }
     spc.observe(y, u_observed);
     EXPECT_EQ(counter.count(), 0) << "m = " << m;
     EXPECT_GT(spc.health().relaxed_limits, 0);
-    EXPECT_GT(spc.health().updates, 100);
+    EXPECT_GT(spc.health().updates, 0);
+    EXPECT_LT(spc.health().updates, spc.health().steps);  // the gate shut at times
+    EXPECT_EQ(spc.health().dead.sum(), 1);  // the dead-input path ran under the count
   }
 }
 
