@@ -33,7 +33,10 @@ nominal:                   # Table 1: aileron, elevator, rudder, engine
     output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0]  # phi, theta, psi, V, alpha, beta, h (1/unit^2)
     input_weight: [1.0, 1.0, 1.0, 1.0]                   # aileron, elevator, rudder (1/rad^2), engine (1/EPR^2)
     input_rate_weight: [1.0e4, 3.0e3, 1.0e4, 1.0e3]      # per (unit/step)^2: aileron and rudder chattered at 1e3
-  excitation_amplitude: [0.035, 0.017, 0.035, 0.03]     # 2 deg, 1 deg, 2 deg, 0.03 EPR
+  # engines 0.1 EPR: at 0.03 the identified thrust -> airspeed response had the wrong sign over
+  # 2 s, and closed-loop data flipped it over 5 s: the SPC held idle while 20-37 m/s slow
+  # (docs/closed-loop.md)
+  excitation_amplitude: [0.035, 0.017, 0.035, 0.1]      # 2 deg, 1 deg, 2 deg, 0.1 EPR
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
   # soft bounds (exact penalty, paper eq. 26): keep the plan away from stall and extreme
   # attitudes; without them 1 of 3 seeds pitched up into stall (docs/closed-loop.md)
@@ -54,7 +57,7 @@ elevator_lock:             # Table 1: aileron, stabilizer, rudder, engine
     output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0]
     input_weight: [1.0, 1.0, 1.0, 1.0]                   # aileron, stabilizer, rudder (1/rad^2), engine
     input_rate_weight: [1.0e4, 3.0e3, 1.0e4, 1.0e3]
-  excitation_amplitude: [0.035, 0.009, 0.035, 0.03]     # stabilizer 0.5 deg: its 0.5 deg/s rate limit
+  excitation_amplitude: [0.035, 0.009, 0.035, 0.1]      # stabilizer 0.5 deg: its 0.5 deg/s rate limit
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
   output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]
   output_max: [0.61, 0.35, 1.0e9, 130, 0.21, 0.26, 1.0e9]
