@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -63,16 +64,23 @@ class FailingSystem : public OdeSystem {
   const char* failure_reason() const noexcept override { return "test envelope exceeded"; }
 };
 
-class TickLoopMethods : public ::testing::TestWithParam<IntegrationMethod> {};
+class TickLoopMethods : public ::testing::TestWithParam<IntegrationMethod> {
+ protected:
+  // The parameter's integrator for `sys` from x0 at t = 0, with the other settings given.
+  std::unique_ptr<Integrator> integrator_for(OdeSystem& sys, const double* x0,
+                                             IntegratorSettings settings = {}) const {
+    settings.method = GetParam();
+    return make_integrator(sys, settings, 0.0, x0);
+  }
+};
 
 TEST_P(TickLoopMethods, IntegratesAnalyticSolutionAcrossTicks) {
   DampedOscillator sys;
   const double x0[2] = {1.0, 0.0};
   IntegratorSettings settings;
-  settings.method = GetParam();
   settings.relative_tol = 1e-10;
   settings.absolute_tol = 1e-12;
-  const auto integrator_owner = make_integrator(sys, settings, 0.0, x0);
+  const auto integrator_owner = integrator_for(sys, x0, settings);
   Integrator& integrator = *integrator_owner;
   TickLoop loop(0.01);
   double worst = 0.0;
@@ -89,9 +97,7 @@ TEST_P(TickLoopMethods, IntegratesAnalyticSolutionAcrossTicks) {
 TEST_P(TickLoopMethods, TenHertzZeroOrderHoldIsExactAndReinitialised) {
   HeldIntegrator sys;
   const double x0[1] = {0.0};
-  IntegratorSettings settings;
-  settings.method = GetParam();
-  const auto integrator_owner = make_integrator(sys, settings, 0.0, x0);
+  const auto integrator_owner = integrator_for(sys, x0);
   Integrator& integrator = *integrator_owner;
   TickLoop loop(0.01);
   double expected = 0.0;
@@ -120,9 +126,8 @@ TEST_P(TickLoopMethods, PerTickRampIsIntegratedWithoutRestart) {
   };
   sys.gust.hold(0.0, sample(0));
   const double x0[1] = {0.0};
-  IntegratorSettings settings;
-  settings.method = GetParam();
-  const auto integrator_owner = make_integrator(sys, settings, 0.0, x0);
+  const IntegratorSettings settings;  // the default tolerances bound the error below
+  const auto integrator_owner = integrator_for(sys, x0, settings);
   Integrator& integrator = *integrator_owner;
   TickLoop loop(0.01);
   double expected = 0.0, worst = 0.0;
@@ -191,9 +196,7 @@ TEST(TickLoop, StopFlagEndsBetweenTicks) {
 TEST_P(TickLoopMethods, UnrecoverableRightHandSideFailureNamesTheReason) {
   FailingSystem sys;
   const double x0[1] = {0.0};
-  IntegratorSettings settings;
-  settings.method = GetParam();
-  const auto integrator_owner = make_integrator(sys, settings, 0.0, x0);
+  const auto integrator_owner = integrator_for(sys, x0);
   Integrator& integrator = *integrator_owner;
   TickLoop loop(0.01);
   try {
@@ -210,9 +213,7 @@ TEST_P(TickLoopMethods, PersistentRecoverableFailureAlsoEndsTheRun) {
   FailingSystem sys;
   sys.code = 1;  // the integrator retries with smaller steps, then gives up
   const double x0[1] = {0.0};
-  IntegratorSettings settings;
-  settings.method = GetParam();
-  const auto integrator_owner = make_integrator(sys, settings, 0.0, x0);
+  const auto integrator_owner = integrator_for(sys, x0);
   Integrator& integrator = *integrator_owner;
   TickLoop loop(0.01);
   EXPECT_THROW(loop.run(integrator, 100, nullptr), IntegrationError);
