@@ -12,6 +12,9 @@ outer:
   kd_phi: 0.0
   phi_max_rad: 0.44      # 25 deg bank limit
   alpha_filter_s: 5.0    # low-pass on the alpha of eq. 1: unfiltered, gusts drive the pitch reference (docs/closed-loop.md)
+  # eq. 1 integrates only within 25 m of the reference: integrating the last 80 m of the descent
+  # made the level-off at 100 m undershoot by 11-12 m (docs/closed-loop.md)
+  h_integration_band_m: 25
 excitation:
   switch_probability: 0.2  # PRBS: mean hold 0.5 s
 identification_s: 100      # j = 1000 samples at 10 Hz, as the paper

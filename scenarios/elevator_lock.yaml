@@ -2,7 +2,7 @@
 # heading change to 300 deg at T = 100 s; descent to 100 m at T = 200 s.
 name: elevator_lock
 description: Hallouzi & Verhaegen (2008) Sec. V.B, all four elevators locked at 2.33 deg at T = 18 s
-duration_s: 300
+duration_s: 360   # the paper flies 300 s; the descent to 100 m (from T = 200 s) needs ~110 s at idle, so the level-off is flown too
 seed: 1
 aircraft: ../config/b747_100_200.yaml
 initial:

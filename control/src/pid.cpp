@@ -1,6 +1,7 @@
 #include "control/pid.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace b747::control {
@@ -28,7 +29,8 @@ double Pid::step(double error, double dt_s, double feedforward) {
   saturated_ = out != unclamped;
   // integrate only when that does not push the output further past its limit
   const bool winding_up = saturated_ && ((unclamped > out) == (gains_.ki * error > 0.0));
-  if (!winding_up) integral_ = candidate_integral;
+  const bool outside_band = gains_.integration_band > 0.0 && std::abs(error) > gains_.integration_band;
+  if (!winding_up && !outside_band) integral_ = candidate_integral;
   return out;
 }
 

@@ -3,7 +3,7 @@
 # Flown by the baseline autopilot (the paper's grey lines); ../nominal.yaml flies the SPC.
 name: baseline_nominal
 description: Hallouzi & Verhaegen (2008) Sec. V.A, no fault
-duration_s: 300
+duration_s: 360   # the paper flies 300 s; the descent to 100 m (from T = 200 s) needs ~110 s at idle, so the level-off is flown too
 seed: 1
 aircraft: ../../config/b747_100_200.yaml
 initial:

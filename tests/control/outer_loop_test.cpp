@@ -45,5 +45,19 @@ TEST(OuterLoop, AlphaLowPassFollowsAStepExponentiallyFromTheFirstSample) {
   EXPECT_DOUBLE_EQ(loop.step(0.1, 980.0, 980.0, 0.0, 0.0, 0.02, 92.6).theta_ref_rad, 0.02);
 }
 
+TEST(OuterLoop, AltitudeIntegratorWaitsForTheCaptureWithinItsBand) {
+  OuterLoopParams p = params();
+  p.kd_theta = 0.0;
+  p.h_integration_band_m = 25.0;
+  OuterLoop loop(p);
+  // 40 m above the reference, inside the flight-path limit: no integral builds up on the way in
+  double theta_ref = 0;
+  for (int k = 0; k < 100; ++k) theta_ref = loop.step(0.1, 140.0, 100.0, 0.0, 0.0, 0.0, 92.6).theta_ref_rad;
+  EXPECT_NEAR(theta_ref, -0.002 * 40.0 - 0.0001 * 40.0 * 0.1, 1e-15);
+  // 10 m above: eq. 1 integrates again
+  for (int k = 0; k < 100; ++k) theta_ref = loop.step(0.1, 110.0, 100.0, 0.0, 0.0, 0.0, 92.6).theta_ref_rad;
+  EXPECT_NEAR(theta_ref, -0.002 * 10.0 - 0.0001 * 10.0 * 0.1 * 100, 1e-12);
+}
+
 }  // namespace
 }  // namespace b747::control

@@ -22,6 +22,15 @@ TEST(Pid, AntiWindupHoldsTheIntegratorWhileSaturated) {
   EXPECT_LT(pid.step(-0.5, 0.1), 0.5);
 }
 
+TEST(Pid, IntegrationBandLeavesTheIntegratorToSmallErrors) {
+  Pid pid({.kp = 0.0, .ki = 1.0, .kd = 0.0, .out_min = -100, .out_max = 100, .integration_band = 2.0});
+  for (int k = 0; k < 10; ++k) EXPECT_DOUBLE_EQ(pid.step(5.0, 0.1), 0.5);  // this step's ∫ only
+  EXPECT_DOUBLE_EQ(pid.integral(), 0.0);
+  EXPECT_DOUBLE_EQ(pid.step(-2.0, 0.1), -0.2);  // on the band's edge it integrates
+  EXPECT_DOUBLE_EQ(pid.step(1.0, 0.1), -0.2 + 0.1);
+  EXPECT_DOUBLE_EQ(pid.integral(), -0.1);
+}
+
 TEST(Pid, ResetClearsMemory) {
   Pid pid({.kp = 0.0, .ki = 1.0, .kd = 1.0, .out_min = -10, .out_max = 10});
   pid.step(1.0, 1.0);

@@ -18,6 +18,7 @@ struct OuterLoopParams {
   double kp_phi = 0.0, ki_phi = 0.0, kd_phi = 0.0;        // rad per rad, per rad·s, per rad/s
   double phi_max_rad = 0.0;                               // bank limit, symmetric
   double alpha_filter_s = 0.0;  // optional; time constant of the α low-pass, 0 = none (the paper)
+  double h_integration_band_m = 0.0;  // optional; eq. 1 integrates only while |h − h_ref| ≤ band, 0 = always
 
   template <class V> void visit(V& v) {
     v.field("kp_theta", kp_theta, -1.0, 0.0);
@@ -30,6 +31,7 @@ struct OuterLoopParams {
     v.field("kd_phi", kd_phi, -100.0, 0.0);
     v.field("phi_max_rad", phi_max_rad, 0.0, 1.0);
     v.optional("alpha_filter_s", alpha_filter_s, 0.0, 60.0);
+    v.optional("h_integration_band_m", h_integration_band_m, 0.0, 1.0e4);
   }
 };
 

@@ -1,6 +1,8 @@
 // One PID channel of the outer loop (paper eqs. 1-2): u = P e + I ∫e dt + D de/dt (+ feedforward),
 // with an output limit and anti-windup by conditional integration: the integrator stops while
-// the output is saturated and the error would drive it further into the limit.
+// the output is saturated and the error would drive it further into the limit, and, if an
+// integration band is set, while |e| exceeds it: a large transient (the capture of a new
+// altitude) then leaves the integrator to the steady error it exists for.
 #pragma once
 
 namespace b747::control {
@@ -11,6 +13,7 @@ struct PidGains {
   double kd = 0.0;
   double out_min = -1.0;
   double out_max = 1.0;
+  double integration_band = 0.0;  // integrate only while |e| <= band; 0 = always
 };
 
 class Pid {
