@@ -8,5 +8,6 @@ scenario: ../nominal.yaml
 samples: 100
 seed: 2008
 axes:
+  duration_s: [300]   # the paper's length, issue 7's measure; the scenario flies on to 360 s
   turbulence.intensity: [light, moderate]
   seed: {integer: [1, 1000000]}

@@ -6,6 +6,7 @@ scenario: ../nominal.yaml
 samples: 100
 seed: 2008
 axes:
+  duration_s: [300]   # the paper's length, issue 7's measure; the scenario flies on to 360 s
   turbulence.intensity: [light, moderate]
   integrator.method: [dopri5]
   seed: {integer: [1, 1000000]}
