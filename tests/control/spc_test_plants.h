@@ -1,5 +1,5 @@
-// Test plants for the SPC tests: innovation-form LTI systems (paper eqs. 3-4 with D = 0),
-// a reproducible normal generator, and helpers that build exact reference quantities.
+// Test plants for the SPC tests: innovation-form LTI systems (paper eqs. 3-4 with D = 0)
+// and helpers that build exact reference quantities.
 #pragma once
 
 #include <Eigen/Core>
@@ -8,38 +8,11 @@
 #include <cstdint>
 #include <random>
 
+#include "normal.h"
+
 namespace b747::control::test {
 
-// Box–Muller on mt19937_64: bit-reproducible across standard-library versions.
-class Normal {
- public:
-  explicit Normal(std::uint64_t seed) : engine_(seed) {}
-  double operator()() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    const double u1 = (static_cast<double>(engine_() >> 11) + 0.5) * 0x1.0p-53;
-    const double u2 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-    const double radius = std::sqrt(-2.0 * std::log(u1));
-    spare_ = radius * std::sin(2.0 * M_PI * u2);
-    has_spare_ = true;
-    return radius * std::cos(2.0 * M_PI * u2);
-  }
-  Eigen::MatrixXd matrix(Eigen::Index rows, Eigen::Index cols) {
-    Eigen::MatrixXd M(rows, cols);
-    for (Eigen::Index c = 0; c < cols; ++c)
-      for (Eigen::Index r = 0; r < rows; ++r) M(r, c) = (*this)();
-    return M;
-  }
-  Eigen::VectorXd vector(Eigen::Index size) { return matrix(size, 1); }
-  std::uint64_t bits() { return engine_(); }
-
- private:
-  std::mt19937_64 engine_;
-  double spare_ = 0.0;
-  bool has_spare_ = false;
-};
+using ::b747::test::Normal;
 
 inline double spectral_radius(const Eigen::MatrixXd& A) {
   return A.eigenvalues().cwiseAbs().maxCoeff();

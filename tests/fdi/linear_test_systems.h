@@ -4,47 +4,15 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 #include <random>
 
 #include "fdi/discretize.h"
 #include "fdi/fault_models.h"
+#include "normal.h"
 
 namespace b747::fdi::testing {
 
-// Box–Muller on mt19937_64: bit-reproducible across standard libraries.
-class Normal {
- public:
-  explicit Normal(std::uint64_t seed) : engine_(seed) {}
-  double operator()() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    const double u1 = (static_cast<double>(engine_() >> 11) + 1.0) * 0x1.0p-53;
-    const double u2 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-    const double r = std::sqrt(-2 * std::log(u1));
-    spare_ = r * std::sin(2 * std::numbers::pi * u2);
-    has_spare_ = true;
-    return r * std::cos(2 * std::numbers::pi * u2);
-  }
-  Eigen::VectorXd vector(Eigen::Index n) {
-    Eigen::VectorXd v(n);
-    for (Eigen::Index i = 0; i < n; ++i) v[i] = (*this)();
-    return v;
-  }
-  Eigen::MatrixXd matrix(Eigen::Index rows, Eigen::Index cols) {
-    Eigen::MatrixXd m(rows, cols);
-    for (Eigen::Index j = 0; j < cols; ++j) m.col(j) = vector(rows);
-    return m;
-  }
-  std::mt19937_64& engine() { return engine_; }
-
- private:
-  std::mt19937_64 engine_;
-  bool has_spare_ = false;
-  double spare_ = 0;
-};
+using ::b747::test::Normal;
 
 inline constexpr double kDt = 0.1;
 
