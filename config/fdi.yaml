@@ -59,6 +59,11 @@ classifier:
   # stabilizer_runaway, 1 aileron_lock) with the other values as here but tracking 0.2 deg,
   # attitude model error 2e-4 rad, dwell 1 s.
   evidence_log_likelihood_ratio: 20
+  # Against "unanticipated", the dominant fault model (weight >= 0.9 and the evidence) explains
+  # the data up to twice the quantile: a linear lock model explains a real lock less well than
+  # its noise says. With the exact test 2 of 12 SPC elevator-lock seeds were declared
+  # unanticipated at 21.6 and 22.0 s (docs/fdi.md, Decision).
+  fault_model_nis_factor: 2
 scheduling:
   bank_step_rad: 0.087               # 5 deg: the turns bank 25 deg
   airspeed_step_mps: 5.0

@@ -172,8 +172,7 @@ void FaultMonitor::step(double t_s, const aircraft::Outputs& measured, const air
   sin_gamma_avg_ += a * (sin_flight_path(measured) - sin_gamma_avg_);
   // Re-linearise only while the models still explain the data: a rebuild restarts the windows,
   // and a fault's departure from the condition must be declared, not linearised about.
-  const bool consistent = classifier_->nis_window_full() &&
-                          classifier_->nis_window()[explaining_model()] <= classifier_->nis_threshold();
+  const bool consistent = classifier_->nis_window_full() && classifier_->explains(explaining_model());
   if (!latched_.unanticipated() && consistent &&
       (std::abs(bank_avg_rad_ - op_.bank_rad) > s.bank_step_rad ||
        std::abs(V_avg_mps_ - op_.V_tas_mps) > s.airspeed_step_mps || std::abs(h_avg_m_ - op_.h_m) > s.altitude_step_m))

@@ -16,7 +16,7 @@ const ClassifierParams& checked(const ClassifierParams& p) {
       !(p.nis_false_alarm_probability > 0 && p.nis_false_alarm_probability < 1) ||
       !(p.weight_threshold > p.weight_floor && p.weight_threshold <= 1) ||
       p.anticipated_dwell_s < 0 || p.unanticipated_dwell_s < 0 ||
-      !(p.evidence_log_likelihood_ratio >= 0)) {
+      !(p.evidence_log_likelihood_ratio >= 0) || !(p.fault_model_nis_factor >= 1)) {
     throw std::invalid_argument("ClassifierParams out of range");
   }
   return p;
@@ -105,11 +105,29 @@ void Classifier::step(double t_s, const Eigen::Ref<const Eigen::VectorXd>& y_mea
   decide();
 }
 
+Eigen::Index Classifier::dominant_fault() const {
+  const Eigen::Index N = imm_.num_models();
+  if (N < 2) return 0;
+  Eigen::Index best = 1;
+  for (Eigen::Index j = 2; j < N; ++j) {
+    if (weights()[j] > weights()[best]) best = j;
+  }
+  return weights()[best] >= params_.weight_threshold &&
+                 llr_window_[best] >= params_.evidence_log_likelihood_ratio
+             ? best
+             : 0;
+}
+
+bool Classifier::explains(Eigen::Index j) const {
+  if (nis_window_[j] <= nis_threshold_) return true;
+  return j != 0 && j == dominant_fault() && nis_window_[j] <= params_.fault_model_nis_factor * nis_threshold_;
+}
+
 void Classifier::decide() {
   if (!nis_window_full() || mode_.unanticipated()) return;
   const Eigen::Index N = imm_.num_models();
   bool any_explains = false;
-  for (Eigen::Index j = 0; j < N; ++j) any_explains = any_explains || nis_window_[j] <= nis_threshold_;
+  for (Eigen::Index j = 0; j < N; ++j) any_explains = any_explains || explains(j);
   unexplained_steps_ = any_explains ? 0 : unexplained_steps_ + 1;
   if (unexplained_steps_ > unanticipated_dwell_steps_) {
     mode_ = FaultMode{FaultMode::kUnanticipated};
@@ -118,14 +136,8 @@ void Classifier::decide() {
   }
   if (mode_.anticipated()) return;
 
-  Eigen::Index best = 1;
-  for (Eigen::Index j = 2; j < N; ++j) {
-    if (weights()[j] > weights()[best]) best = j;
-  }
-  const bool dominates = N > 1 && weights()[best] >= params_.weight_threshold &&
-                         nis_window_[best] <= nis_threshold_ &&
-                         llr_window_[best] >= params_.evidence_log_likelihood_ratio;
-  if (!dominates) {
+  const Eigen::Index best = dominant_fault();
+  if (best == 0 || nis_window_[best] > nis_threshold_) {
     candidate_steps_ = 0;
     return;
   }

@@ -70,10 +70,11 @@ struct Outcome {
 inline Outcome run_scenario(const NominalModel& truth, const ModelSet& set, double duration_s,
                             std::uint64_t seed,
                             const std::function<Eigen::VectorXd(double, const Eigen::VectorXd&)>&
-                                effective) {
+                                effective,
+                            const ClassifierParams& params = test_classifier_params()) {
   PlantSimulator simulator(truth, seed);
   StepExcitation excitation(truth.B.cols(), seed + 1000);
-  Classifier classifier(set, test_classifier_params());
+  Classifier classifier(set, params);
   Outcome out;
   const int steps = static_cast<int>(std::lround(duration_s / kDt));
   for (int k = 1; k <= steps; ++k) {

@@ -140,5 +140,40 @@ TEST(Classifier, NoFalseAlarmOverLongNominalRuns) {
   EXPECT_LT(static_cast<double>(exceedances), 20 * 1e-4 * static_cast<double>(windows));
 }
 
+
+// The lock on input 0 while input 4, which has no fault model, acts 10 % (or 50 %) stronger than
+// modelled: the linear lock model then explains the data less well than its noise says, as on
+// the nonlinear aircraft. While the lock model dominates within the looser test, the data are
+// not "unexplained", and the lock is declared once its window passes; a large mismatch stays
+// unanticipated.
+TEST(Classifier, DominantFaultModelWithinTheLooserTestHoldsOffUnanticipated) {
+  const NominalModel plant = testing::test_plant();
+  const ModelSet set = testing::test_model_set(plant);
+  auto fly = [&](double mismatch, double factor, std::uint64_t seed) {
+    ClassifierParams p = testing::test_classifier_params();
+    p.evidence_log_likelihood_ratio = 20;
+    p.fault_model_nis_factor = factor;
+    return run_scenario(plant, set, 60, seed, [&](double t, const Eigen::VectorXd& u) {
+      Eigen::VectorXd e = u;
+      if (t > kFaultTime_s) {
+        e[0] = 0.37;
+        e[4] = (1 + mismatch) * u[4];
+      }
+      return e;
+    }, p);
+  };
+  int exact_test_takes_the_lock = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Outcome loose = fly(0.1, 2.0, seed);
+    EXPECT_EQ(loose.first, FaultMode{1}) << "seed " << seed;
+    EXPECT_EQ(loose.final, FaultMode{1}) << "seed " << seed;
+    EXPECT_LT(loose.first_time_s, kFaultTime_s + 10) << "seed " << seed;
+    const Outcome exact = fly(0.1, 1.0, seed);
+    exact_test_takes_the_lock += exact.first == FaultMode{1} && exact.final == FaultMode{1};
+    EXPECT_EQ(fly(0.5, 2.0, seed).final, FaultMode{FaultMode::kUnanticipated}) << "seed " << seed;
+  }
+  EXPECT_LT(exact_test_takes_the_lock, 3);  // the exact test alone calls it unanticipated
+}
+
 }  // namespace
 }  // namespace b747::fdi

@@ -36,6 +36,12 @@ struct ClassifierParams {
   // (ratio ≈ 0); only a command that moves while the response does not follow builds the ratio.
   // Optional, default 0 (the weight alone decides).
   double evidence_log_likelihood_ratio = 0;
+  // For the unanticipated decision ("no model explains the data"), the fault model that
+  // dominates (weight ≥ weight_threshold and the evidence over the nominal) explains them up to
+  // this multiple of the χ² quantile; every other test is exact, the anticipated declaration's
+  // too. A fault model is linear about the pre-fault condition while the aircraft departs from
+  // it, so it explains a real fault less well than its noise model says. Optional, default 1.
+  double fault_model_nis_factor = 1;
 
   template <class V>
   void visit(V& v) {
@@ -50,6 +56,7 @@ struct ClassifierParams {
     v.field("nis_false_alarm_probability", nis_false_alarm_probability, 1e-15, 0.5);
     v.field("unanticipated_dwell_s", unanticipated_dwell_s, 0.0, 100.0);
     v.optional("evidence_log_likelihood_ratio", evidence_log_likelihood_ratio, 0.0, 1e6);
+    v.optional("fault_model_nis_factor", fault_model_nis_factor, 1.0, 100.0);
   }
   template <class C>
   void check(C& c) const {
@@ -83,6 +90,9 @@ class Classifier {
   const Eigen::VectorXd& nis() const { return imm_.nis(); }           // this step, per model
   const Eigen::VectorXd& nis_window() const { return nis_window_; }   // summed over the window
   double nis_threshold() const { return nis_threshold_; }             // χ²(W·p) quantile
+  // Model j explains the data: its window passes the test (the dominant fault model's at
+  // fault_model_nis_factor × the quantile).
+  bool explains(Eigen::Index j) const;
   bool nis_window_full() const { return samples_ >= window_; }
   // Σ over the same window of ln Λ_j − ln Λ_nominal, per model ([0] is 0).
   const Eigen::VectorXd& log_likelihood_ratio_window() const { return llr_window_; }
@@ -93,6 +103,8 @@ class Classifier {
 
  private:
   void decide();
+  // The most probable fault model if it has weight_threshold and the evidence, else 0.
+  Eigen::Index dominant_fault() const;
 
   ClassifierParams params_;
   Imm imm_;
