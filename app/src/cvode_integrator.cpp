@@ -116,6 +116,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& se
     s_->nonlinear_solver = check_ptr(SUNNonlinSol_FixedPoint(s_->x, 0, s_->context), "the fixed-point solver");
     check(CVodeSetNonlinearSolver(s_->cvode, s_->nonlinear_solver), "CVodeSetNonlinearSolver", t0_s);
   }
+  if (settings.max_order > 0) check(CVodeSetMaxOrd(s_->cvode, settings.max_order), "CVodeSetMaxOrd", t0_s);
   if (settings.max_step_s > 0.0) check(CVodeSetMaxStep(s_->cvode, settings.max_step_s), "CVodeSetMaxStep", t0_s);
   check(CVodeSetMaxNumSteps(s_->cvode, settings.max_num_steps), "CVodeSetMaxNumSteps", t0_s);
 }

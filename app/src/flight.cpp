@@ -9,6 +9,11 @@
 namespace b747::app {
 namespace {
 
+std::vector<double> plant_tolerances(const IntegratorSettings& s) {
+  if (!s.absolute_tol_scale) return {};  // absolute_tol for every state
+  return plant_absolute_tolerances(s.absolute_tol, *s.absolute_tol_scale);
+}
+
 std::int64_t tick_of(double t_s) { return std::llround(t_s / kTick_s); }
 
 Setpoints initial_setpoints(const aircraft::TrimSpec& trim) {
@@ -29,7 +34,8 @@ struct Flight::Parts {
   Parts(const aircraft::Model& model, const aircraft::Data& data, const FlightSetup& setup,
         const aircraft::TrimResult& trim)
       : plant(model, data),
-        integrator(make_integrator(plant, setup.integrator, 0.0, trim.x.data())),
+        integrator(make_integrator(plant, setup.integrator, 0.0, trim.x.data(),
+                                   plant_tolerances(setup.integrator))),
         turbulence(setup.turbulence, model.span_m, kTick_s, setup.seed),
         wind(setup.wind),
         sensors(setup.sensors, setup.seed),

@@ -30,9 +30,18 @@ wind:
 sensors:
   noise_enabled: true   # Table 2
 integrator:
-  method: adams         # non-stiff: no Jacobian; 7x faster than BDF here (docs/performance.md)
-  relative_tol: 1.0e-6
-  absolute_tol: 1.0e-8
+  method: adams         # non-stiff, no Jacobian; why these tolerances: docs/closed-loop.md, "Performance"
+  relative_tol: 0       # every state is held to its own absolute tolerance alone
+  absolute_tol: 1.0e-8  # times the scale of each kind of state:
+  absolute_tol_scale:   # 1 mm, 0.1 mm/s, 1e-8 (quaternion), 1e-6 rad/s, 1e-6 rad, EPR, gear
+    position_m: 1.0e5
+    velocity_mps: 1.0e4
+    attitude: 1
+    rate_radps: 100
+    surface_rad: 100
+    engine_epr: 100
+    gear: 100
+  max_order: 2          # the gust's slope changes every tick; higher orders fail more steps
 faults:
   - t_s: 18
     kind: lock_in_place

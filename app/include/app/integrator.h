@@ -8,11 +8,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/ode_system.h"
+#include "app/plant_tolerances.h"
 
 namespace b747::app {
 
@@ -20,8 +22,10 @@ enum class IntegrationMethod { bdf, adams, dopri5 };
 
 struct IntegratorSettings {
   IntegrationMethod method = IntegrationMethod::bdf;
-  double relative_tol = 1e-8;
-  double absolute_tol = 1e-10;   // used for every state without its own entry
+  double relative_tol = 1e-8;    // 0: every state is held to its absolute tolerance alone
+  double absolute_tol = 1e-10;   // every state; the plant's times absolute_tol_scale if given
+  std::optional<PlantToleranceScales> absolute_tol_scale;  // per kind of plant state (app::Flight)
+  int max_order = 0;             // CVODE's highest order; 0: the method's own (Adams 12, BDF 5)
   double max_step_s = 0.0;       // 0: no limit beyond the tick's stop time
   int max_num_steps = 5000;      // per advance_to() call
 
@@ -29,10 +33,15 @@ struct IntegratorSettings {
     v.choice("method", method, {{"bdf", IntegrationMethod::bdf},
                                 {"adams", IntegrationMethod::adams},
                                 {"dopri5", IntegrationMethod::dopri5}});
-    v.field("relative_tol", relative_tol, 1e-14, 1e-2);
+    v.field("relative_tol", relative_tol, 0.0, 1e-2);
     v.field("absolute_tol", absolute_tol, 1e-16, 1.0);
+    v.optional("absolute_tol_scale", absolute_tol_scale);
+    v.optional("max_order", max_order, 0, 12);
     v.optional("max_step_s", max_step_s, 0.0, 10.0);
     v.optional("max_num_steps", max_num_steps, 10, 1000000);
+  }
+  template <class C> void check(C& c) const {
+    if (method == IntegrationMethod::bdf && max_order > 5) c.fail("max_order", "BDF has orders 1 to 5");
   }
 };
 
