@@ -49,6 +49,7 @@ void BM_TickLoopOverhead(benchmark::State& state) {
     settings.relative_tol = 1e-6;
     settings.absolute_tol = 1e-8;
     settings.method = kMethods[state.range(1)];
+    settings.max_order = 2;  // as the scenarios: the per-tick signal kinks every tick
     const auto integrator = make_integrator(sys, settings, 0.0, x0);
     TickLoop loop(0.01);
     double sink = 0.0;
