@@ -169,7 +169,8 @@ BENCHMARK(BM_OpenLoop300sIntegrator)
 // Issue 3's figure: the whole 300 s open-loop run of scenarios/nominal.yaml (light Dryden
 // turbulence, Table 2 sensor noise, the HDF5 log), as `b747sim scenarios/nominal.yaml
 // --set controller.kind=open_loop` flies it (trim and log creation included) but without the
-// scenario's classifier, with the scenario's integrator (Adams, rtol 1e-6; arg 0 = 1) or
+// scenario's classifier, with the scenario's integrator (CVODE Adams, per-state absolute
+// tolerances, order <= 2: docs/closed-loop.md; arg 0 = 1) or
 // Dormand–Prince at the same tolerances (arg 0 = 2).
 void BM_OpenLoopFlight300s(benchmark::State& state) {
   const std::string method = state.range(0) == 2 ? "dopri5" : "adams";
