@@ -168,7 +168,8 @@ BENCHMARK(BM_OpenLoop300sIntegrator)
 
 // Issue 3's figure: the whole 300 s open-loop run of scenarios/nominal.yaml (light Dryden
 // turbulence, Table 2 sensor noise, the HDF5 log), as `b747sim scenarios/nominal.yaml
-// --set controller.kind=open_loop` flies it (trim and log creation included) but without the
+// --set controller.kind=open_loop --set duration_s=300` flies it (the scenario goes on to 360 s;
+// trim and log creation included) but without the
 // scenario's classifier, with the scenario's integrator (CVODE Adams, per-state absolute
 // tolerances, order <= 2: docs/closed-loop.md; arg 0 = 1) or
 // Dormand–Prince at the same tolerances (arg 0 = 2).
@@ -176,7 +177,7 @@ void BM_OpenLoopFlight300s(benchmark::State& state) {
   const std::string method = state.range(0) == 2 ? "dopri5" : "adams";
   app::Scenario scenario = app::load_config<app::Scenario>(
       std::string(B747SIM_SOURCE_DIR) + "/scenarios/nominal.yaml",
-      {"controller.kind=open_loop", "integrator.method=" + method});
+      {"controller.kind=open_loop", "duration_s=300", "integrator.method=" + method});
   scenario.classifier.reset();  // issue 3's flight: plant, turbulence, sensors and log only
   app::RunOptions options;
   options.log_path = (std::filesystem::temp_directory_path() / "b747sim_plant_bench.h5").string();
