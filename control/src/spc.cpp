@@ -21,6 +21,14 @@ Eigen::VectorXd to_vector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
+// Q per scaled unit: (s·ỹ)ᵀ Q (s·ỹ) = ỹᵀ (s² Q) ỹ.
+Eigen::VectorXd scaled_output_weight(int num_outputs, const SpcParams& params, const SpcOperatingPoint& op) {
+  const auto l = static_cast<size_t>(num_outputs);
+  require(params.output_weight.size() == l && op.y_scale.size() == l,
+          "Spc: weights must have l (output) and m (input, input rate) entries");
+  return to_vector(params.output_weight).cwiseProduct(to_vector(op.y_scale).cwiseAbs2());
+}
+
 }  // namespace
 
 const char* to_string(SpcStatus status) {
@@ -46,6 +54,8 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
           qp_settings),
       qp_inputs_only_(params.control_horizon * num_inputs + 1, 4 * params.control_horizon * num_inputs + 1,
                       qp_settings),
+      q_w_(scaled_output_weight(num_outputs, params, op)),
+      response_(num_inputs, num_outputs, params.prediction_horizon, params.control_horizon, q_w_),
       dead_test_(num_inputs, num_outputs, params.past_horizon, std::max(params.dead_input_window, 1)) {
   require(nc_ >= 1 && nc_ <= np_, "Spc: need 1 <= control_horizon <= prediction_horizon");
   require(op.u0.size() == static_cast<size_t>(m_) && op.u_scale.size() == static_cast<size_t>(m_) &&
@@ -64,16 +74,10 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
   require((su_.array() > 0.0).all() && (sy_.array() > 0.0).all(), "Spc: scales must be > 0");
 
   // Weights per scaled unit: (s·x̃)ᵀ W (s·x̃) = x̃ᵀ (s² W) x̃.
-  q_w_ = to_vector(params.output_weight).cwiseProduct(sy_.cwiseAbs2());
   r_w_ = to_vector(params.input_weight).cwiseProduct(su_.cwiseAbs2());
   rd_w_ = to_vector(params.input_rate_weight).cwiseProduct(su_.cwiseAbs2());
   require((q_w_.array() >= 0.0).all() && (r_w_.array() >= 0.0).all() && (rd_w_.array() >= 0.0).all(),
           "Spc: weights must be >= 0");
-  sqrt_q_w_ = q_w_.cwiseSqrt();
-  const int lw = static_cast<int>((q_w_.array() > 0.0).count());
-  weighted_outputs_.resize(lw);
-  for (int o = 0, k = 0; o < l_; ++o)
-    if (q_w_(o) > 0.0) weighted_outputs_(k++) = o;
 
   const int nu = nc_ * m_, nx = nu + 1;
   const int rows = 4 * nu + 1 + 2 * np_ * l_;
@@ -91,9 +95,7 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
   y_hat_.setZero(l_);
   y_free_.setZero(np_ * l_);
   r_s_.setZero(np_ * l_);
-  G_.setZero(np_ * l_, nu);
-  G_w_.setZero(np_ * lw, nu);
-  e_w_.setZero(np_ * lw);
+  residual_.setZero(np_ * l_);
   g_.setZero(nx);
   b_.setZero(rows);
   lo_.setZero(nu);
@@ -290,21 +292,6 @@ void Spc::push_sample(const Eigen::Ref<const Eigen::VectorXd>& u_scaled,
   real_samples_ = std::min(real_samples_ + 1, p_);
 }
 
-// ŷ = y_free + G ū with u_{t+s} = ū_{min(s, N_c−1)} (eq. 21): block (r, j) is h_{r−j} for the free
-// moves j < N_c − 1 and the step response Σ_{d=1}^{r−N_c+1} h_d for the held last move.
-void Spc::build_prediction_matrix() {
-  const Eigen::MatrixXd& h = predictor_.markov();
-  for (int j = 0; j + 1 < nc_; ++j)
-    for (int r = j + 1; r <= np_; ++r)
-      G_.block((r - 1) * l_, j * m_, l_, m_) = h.middleRows((r - j - 1) * l_, l_);
-  const int last = (nc_ - 1) * m_;
-  for (int r = nc_; r <= np_; ++r) {
-    auto block = G_.block((r - 1) * l_, last, l_, m_);
-    block = h.middleRows((r - nc_) * l_, l_);
-    if (r > nc_) block += G_.block((r - 2) * l_, last, l_, m_);
-  }
-}
-
 // The u box for each move, widened where the rate limits cannot reach it from u_{t−1} (a fault
 // may shrink the box around an input that is outside it): the move then goes toward the box as
 // fast as the rate allows. This keeps the hard part of the QP feasible at O(N_c·m) cost.
@@ -328,24 +315,12 @@ void Spc::bound_moves() {
 }
 
 void Spc::build_qp() {
-  const int nu = nc_ * m_, lw = static_cast<int>(weighted_outputs_.size());
-  build_prediction_matrix();
-  // Column by column: G_ and G_w_ are column-major.
-  for (int c = 0; c < nu; ++c)
-    for (int r = 0; r < np_; ++r)
-      for (int k = 0; k < lw; ++k) {
-        const int o = weighted_outputs_(k);
-        G_w_(r * lw + k, c) = sqrt_q_w_(o) * G_(r * l_ + o, c);
-      }
-  for (int r = 0; r < np_; ++r)
-    for (int k = 0; k < lw; ++k) {
-      const int o = weighted_outputs_(k);
-      e_w_(r * lw + k) = sqrt_q_w_(o) * (y_free_(r * l_ + o) - r_s_(r * l_ + o));
-    }
+  const int nu = nc_ * m_;
+  response_.set_markov(predictor_.markov());
+  residual_ = y_free_ - r_s_;
   // eq. 23 in ½xᵀHx + gᵀx form; DenseQp reads the lower triangle of H.
-  H_.topLeftCorner(nu, nu) = H_const_.topLeftCorner(nu, nu);
-  H_.topLeftCorner(nu, nu).selfadjointView<Eigen::Lower>().rankUpdate(G_w_.transpose());
-  g_.head(nu).noalias() = G_w_.transpose() * e_w_;
+  response_.add_gram(H_const_.topLeftCorner(nu, nu), H_.topLeftCorner(nu, nu));
+  response_.weighted_gradient(residual_, g_.head(nu));
   g_.head(m_) -= rd_w_.cwiseProduct(u_prev_);
   g_(nu) = params_.slack_linear_weight;
 
@@ -363,13 +338,16 @@ void Spc::build_qp() {
     for (int o = 0; o < l_; ++o) {
       const int hi_row = 4 * nu + 1 + r * l_ + o, lo_row = hi_row + np_ * l_;
       const double y_free = y_free_(r * l_ + o);
-      if (std::isfinite(y_max_(o))) {
-        A_.row(hi_row).head(nu) = G_.row(r * l_ + o);
+      const bool upper = std::isfinite(y_max_(o)), lower = std::isfinite(y_min_(o));
+      if (!upper && !lower) continue;
+      auto g_row = A_.row(upper ? hi_row : lo_row).head(nu);
+      response_.row(r + 1, o, g_row);
+      if (upper) {
         A_(hi_row, nu) = -1.0;
         b_(hi_row) = y_max_(o) - y_free;
       }
-      if (std::isfinite(y_min_(o))) {
-        A_.row(lo_row).head(nu) = -G_.row(r * l_ + o);
+      if (lower) {
+        A_.row(lo_row).head(nu) = -g_row;
         A_(lo_row, nu) = -1.0;
         b_(lo_row) = -y_min_(o) + y_free;
       }
@@ -393,15 +371,16 @@ void Spc::plan() {
     u_s_ = x.head(m_);
     report_.slack = x(nu);
     y_plan_phys_ = y_free_;
-    y_plan_phys_.noalias() += G_ * x.head(nu);
+    response_.add_response(x.head(nu), y_plan_phys_);
   } else {
     report_.status = SpcStatus::held_last_input;
     report_.slack = 0.0;
     ++health_.qp_failures;
     u_s_ = u_prev_.cwiseMax(lo_.head(m_)).cwiseMin(hi_.head(m_));
+    // u_s held from t on: ŷ_{t+r} = y_free + S_r u_s.
     y_plan_phys_ = y_free_;
     for (int r = 0; r < np_; ++r)
-      y_plan_phys_.segment(r * l_, l_).noalias() += G_.block(r * l_, nu - m_, l_, m_) * u_s_;
+      y_plan_phys_.segment(r * l_, l_).noalias() += response_.step_response().middleRows(r * l_, l_) * u_s_;
   }
   for (int r = 0; r < np_; ++r)
     y_plan_phys_.segment(r * l_, l_) = y0_ + sy_.cwiseProduct(y_plan_phys_.segment(r * l_, l_));

@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "tile_product.h"
+
 namespace b747::control {
 
 namespace {
@@ -30,45 +32,6 @@ void rotate_pair(double* u, double* v, Eigen::Index count, double c, double s, d
     const double ui = u[i], vi = v[i];
     u[i] = cu * ui + s * vi;
     v[i] = c * vi - su * ui;
-  }
-}
-
-// Rows of the register tile of the Markov product (two SSE2 registers of doubles) and its most
-// columns; Θʸ is stored with its rows padded to a multiple of kTileRows.
-constexpr int kTileRows = 4;
-constexpr int kTileCols = 4;
-
-// c = Σ_k a(:, k) b(k, :) for a kTileRows × depth panel of a (column stride a_stride) and a
-// depth × Cols panel of b (column stride b_stride), accumulated in registers. Eigen's GEMM would
-// pack both operands on every call, which at l × (≤ p·l) by (≤ p·l) × m costs about as much as
-// the products.
-template <int Cols>
-Eigen::Matrix<double, kTileRows, Cols> tile_product(const double* a, Eigen::Index a_stride, const double* b,
-                                                    Eigen::Index b_stride, Eigen::Index depth) {
-  using Column = Eigen::Matrix<double, kTileRows, 1>;
-  Eigen::Matrix<double, kTileRows, Cols> c = Eigen::Matrix<double, kTileRows, Cols>::Zero();
-  for (Eigen::Index k = 0; k < depth; ++k) {
-    const Eigen::Map<const Column, Eigen::Aligned16> a_k(a + k * a_stride);
-    for (int j = 0; j < Cols; ++j) c.col(j) += a_k * b[k + j * b_stride];
-  }
-  return c;
-}
-
-template <int Cols>
-void tile_product_into(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
-                       Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
-  const auto c = tile_product<Cols>(a, a_stride, b, b_stride, depth);
-  out = c.topRows(out.rows());
-}
-
-// out (≤ kTileRows × ≤ kTileCols) = the top out.rows() rows of a·b.
-void tile_product(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
-                  Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
-  switch (out.cols()) {
-    case 1: tile_product_into<1>(a, a_stride, b, b_stride, depth, out); break;
-    case 2: tile_product_into<2>(a, a_stride, b, b_stride, depth, out); break;
-    case 3: tile_product_into<3>(a, a_stride, b, b_stride, depth, out); break;
-    default: tile_product_into<4>(a, a_stride, b, b_stride, depth, out); break;
   }
 }
 
@@ -139,9 +102,8 @@ SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& par
   R0_.setZero(n_, n_);
   xiT_.setZero(nr_, l_);
   xi_.setZero(l_, nr_);
-  const int padded_rows = (l_ + kTileRows - 1) / kTileRows * kTileRows;
-  theta_y_.setZero(padded_rows, p_ * l_);
-  theta_y_accepted_.setZero(padded_rows, p_ * l_);
+  theta_y_.setZero(detail::padded_rows(l_), p_ * l_);
+  theta_y_accepted_.setZero(detail::padded_rows(l_), p_ * l_);
   h_work_.setZero(np_ * l_, m_);
   markov_candidate_.setZero(np_ * l_, m_);
   markov_.setZero(np_ * l_, m_);
@@ -311,12 +273,8 @@ void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
     auto h = h_work_.middleRows((np_ - d) * l_, l_);
     const int lags = std::min(d - 1, p_);
     if (lags > 0) {
-      const double* b = &h_work_((np_ - d + 1) * l_, 0);
-      for (int r = 0; r < l_; r += kTileRows)
-        for (int c = 0; c < m_; c += kTileCols)
-          tile_product(&theta_y_(r, 0), theta_y_.outerStride(), b + c * h_work_.outerStride(),
-                       h_work_.outerStride(), lags * l_,
-                       h.block(r, c, std::min(kTileRows, l_ - r), std::min(kTileCols, m_ - c)));
+      detail::panel_product(theta_y_.data(), theta_y_.outerStride(), &h_work_((np_ - d + 1) * l_, 0),
+                            h_work_.outerStride(), lags * l_, h);
     } else {
       h.setZero();
     }

@@ -16,6 +16,7 @@
 
 #include "control/dead_input_test.h"
 #include "control/qp.h"
+#include "control/spc_move_response.h"
 #include "control/spc_params.h"
 #include "control/spc_predictor.h"
 
@@ -111,7 +112,6 @@ class Spc {
   const Eigen::VectorXd& run_step(const Eigen::Ref<const Eigen::VectorXd>& y_meas);
   void learn(const Eigen::Ref<const Eigen::VectorXd>& y_scaled);
   void plan();
-  void build_prediction_matrix();
   void build_qp();
   void bound_moves();
   void push_sample(const Eigen::Ref<const Eigen::VectorXd>& u_scaled, const Eigen::Ref<const Eigen::VectorXd>& y_scaled);
@@ -124,6 +124,8 @@ class Spc {
   SpcPredictor predictor_;
   DenseQp qp_;              // all rows, used while any output bound is set
   DenseQp qp_inputs_only_;  // box, rate and slack rows only
+  Eigen::VectorXd q_w_;     // Q per scaled unit (l)
+  SpcMoveResponse response_;  // ŷ = y_free + G ū and the QP terms of G, from the Markov parameters
   bool output_bounds_ = false;
 
   // scaling
@@ -131,8 +133,7 @@ class Spc {
   // scaled limits
   Eigen::VectorXd u_min_, u_max_, du_min_, du_max_, y_min_, y_max_;
   // scaled weights
-  Eigen::VectorXd q_w_, sqrt_q_w_, r_w_, rd_w_;
-  Eigen::VectorXi weighted_outputs_;
+  Eigen::VectorXd r_w_, rd_w_;
 
   // past: hist_ = w_p(t) = [z_{t−p}; …; z_{t−1}]
   Eigen::VectorXd hist_, window_, y_s_, u_prev_, y_hat_;
@@ -145,9 +146,7 @@ class Spc {
 
   // QP data: x = [ū (N_c·m); ε]
   Eigen::VectorXd y_free_, r_s_;
-  Eigen::MatrixXd G_;            // (N_p·l) × (N_c·m): ŷ = y_free + G ū
-  Eigen::MatrixXd G_w_;          // √Q-weighted rows of weighted outputs
-  Eigen::VectorXd e_w_;          // √Q (y_free − r) on weighted outputs
+  Eigen::VectorXd residual_;     // y_free − r (N_p·l)
   Eigen::MatrixXd H_, H_const_, A_;
   Eigen::VectorXd g_, b_, lo_, hi_;
 

@@ -1,0 +1,57 @@
+// The forced response of the SPC's blocked moves (eq. 21), ŷ − y_free = G ū, and the QP terms
+// it feeds (GᵀQG, GᵀQe, the rows of G for output bounds), from the Markov parameters without
+// forming G.
+//
+// With u_{t+s} = ū_{min(s, N_c−1)}, column block j of G is block-Toeplitz: row block r
+// (r = 1 … N_p) is X_{r−j} (zero for r ≤ j), with X = h (the Markov parameters h_d) for the free
+// moves j < N_c − 1 and X = S (the step response S_n = Σ_{d≤n} h_d) for the held last move.
+// Block (k, j), k ≥ j, of GᵀQG is therefore Σ_{d=1}^{N_p−k} Y_dᵀ Q X_{d+k−j} (Y the type of
+// move k): for two free moves a running sum per lag k − j, read off at n = N_p − k, instead of
+// the N_p·l_w-deep product per pair of columns of the dense rank update. Only the outputs with a
+// weight q > 0 enter GᵀQG and GᵀQe. Sized at construction; nothing here allocates.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace b747::control {
+
+class SpcMoveResponse {
+ public:
+  // output_weight: the diagonal of Q (l entries, ≥ 0).
+  SpcMoveResponse(int num_inputs, int num_outputs, int prediction_horizon, int control_horizon,
+                  const Eigen::Ref<const Eigen::VectorXd>& output_weight);
+
+  int num_moves() const { return nc_ * m_; }
+
+  // Markov parameters (N_p·l) × m, block d−1 = h_d (as SpcPredictor::markov()).
+  void set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov);
+
+  // H = H0 + GᵀQG on the N_c·m moves: the lower triangle and the diagonal blocks are written
+  // (the strict upper triangle off the diagonal blocks is left as it is).
+  void add_gram(const Eigen::Ref<const Eigen::MatrixXd>& H0, Eigen::Ref<Eigen::MatrixXd> H);
+  // g = Gᵀ Q e for an output-shaped e (N_p·l, step-major).
+  void weighted_gradient(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::VectorXd> g);
+  // y += G x (y: N_p·l, x: N_c·m).
+  void add_response(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y) const;
+  // Row (r − 1)·l + o of G, r = 1 … N_p (out: N_c·m entries, any stride).
+  void row(int r, int o, Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> out) const;
+
+  // Step response S (N_p·l) × m, block n−1 = S_n: the response to an input held from t on.
+  const Eigen::MatrixXd& step_response() const { return step_; }
+
+ private:
+  // A block of G for move type `held` (S) or not (h): block n−1 of h or S, at output rows.
+  const Eigen::MatrixXd& full(bool held) const { return held ? step_ : markov_; }
+
+  int m_, l_, np_, nc_, lw_;
+  Eigen::VectorXi weighted_outputs_;
+  Eigen::VectorXd sqrt_q_;
+  Eigen::MatrixXd markov_, step_;  // (N_p·l) × m
+  // √Q-weighted rows of the weighted outputs, (N_p·l_w) × m, and the same transposed with the
+  // rows padded for the tiled product (padded(m) × N_p·l_w).
+  Eigen::MatrixXd markov_w_, step_w_, markov_wt_, step_wt_;
+  Eigen::MatrixXd acc_;           // m × m running sum
+  Eigen::VectorXd e_w_;           // √Q e on the weighted outputs (N_p·l_w)
+};
+
+}  // namespace b747::control

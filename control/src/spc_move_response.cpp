@@ -1,0 +1,100 @@
+#include "control/spc_move_response.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "tile_product.h"
+
+namespace b747::control {
+
+SpcMoveResponse::SpcMoveResponse(int num_inputs, int num_outputs, int prediction_horizon, int control_horizon,
+                                 const Eigen::Ref<const Eigen::VectorXd>& output_weight)
+    : m_(num_inputs), l_(num_outputs), np_(prediction_horizon), nc_(control_horizon) {
+  if (m_ < 1 || l_ < 1 || nc_ < 1 || nc_ > np_ || output_weight.size() != l_ || (output_weight.array() < 0.0).any())
+    throw std::invalid_argument("SpcMoveResponse: need m, l >= 1, 1 <= N_c <= N_p, l weights >= 0");
+  lw_ = static_cast<int>((output_weight.array() > 0.0).count());
+  weighted_outputs_.resize(lw_);
+  sqrt_q_.resize(lw_);
+  for (int o = 0, k = 0; o < l_; ++o)
+    if (output_weight(o) > 0.0) {
+      weighted_outputs_(k) = o;
+      sqrt_q_(k++) = std::sqrt(output_weight(o));
+    }
+  markov_.setZero(np_ * l_, m_);
+  step_.setZero(np_ * l_, m_);
+  markov_w_.setZero(np_ * lw_, m_);
+  step_w_.setZero(np_ * lw_, m_);
+  markov_wt_.setZero(detail::padded_rows(m_), np_ * lw_);
+  step_wt_.setZero(detail::padded_rows(m_), np_ * lw_);
+  acc_.setZero(m_, m_);
+  e_w_.setZero(np_ * lw_);
+}
+
+void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov) {
+  if (markov.rows() != np_ * l_ || markov.cols() != m_)
+    throw std::invalid_argument("SpcMoveResponse::set_markov: (N_p·l) × m");
+  markov_ = markov;
+  step_.topRows(l_) = markov_.topRows(l_);
+  for (int d = 1; d < np_; ++d)
+    step_.middleRows(d * l_, l_) = step_.middleRows((d - 1) * l_, l_) + markov_.middleRows(d * l_, l_);
+  for (int d = 0; d < np_; ++d)
+    for (int k = 0; k < lw_; ++k) {
+      const int from = d * l_ + weighted_outputs_(k), to = d * lw_ + k;
+      markov_w_.row(to) = sqrt_q_(k) * markov_.row(from);
+      step_w_.row(to) = sqrt_q_(k) * step_.row(from);
+      markov_wt_.col(to).head(m_) = markov_w_.row(to).transpose();
+      step_wt_.col(to).head(m_) = step_w_.row(to).transpose();
+    }
+}
+
+void SpcMoveResponse::add_gram(const Eigen::Ref<const Eigen::MatrixXd>& H0, Eigen::Ref<Eigen::MatrixXd> H) {
+  const int free = nc_ - 1;
+  const Eigen::Index ts = markov_wt_.outerStride(), ws = markov_w_.outerStride();
+  // Free moves k ≥ j, lag s = k − j: Σ_{d ≤ N_p−k} h_dᵀ Q h_{d+s}, summed from the largest k (the
+  // shortest sum) down, each k adding the terms its shorter neighbour did not have.
+  for (int s = 0; s < free; ++s) {
+    acc_.setZero();
+    int done = 0;  // terms d = 1 … done are in acc_
+    for (int k = free - 1; k >= s; --k) {
+      const int n = np_ - k, j = k - s;
+      detail::panel_product<true>(markov_wt_.data() + done * lw_ * ts, ts, markov_w_.data() + (done + s) * lw_, ws,
+                                  (n - done) * lw_, acc_);
+      done = n;
+      H.block(k * m_, j * m_, m_, m_) = H0.block(k * m_, j * m_, m_, m_) + acc_;
+    }
+  }
+  // The held move against each move j: Σ_{d ≤ N_p−N_c+1} S_dᵀ Q X_{d+N_c−1−j}.
+  const int k = free, n = np_ - free;
+  for (int j = 0; j <= free; ++j) {
+    const Eigen::MatrixXd& x_w = j < free ? markov_w_ : step_w_;
+    detail::panel_product(step_wt_.data(), ts, x_w.data() + (k - j) * lw_, ws, n * lw_, acc_);
+    H.block(k * m_, j * m_, m_, m_) = H0.block(k * m_, j * m_, m_, m_) + acc_;
+  }
+}
+
+void SpcMoveResponse::weighted_gradient(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::VectorXd> g) {
+  for (int d = 0; d < np_; ++d)
+    for (int k = 0; k < lw_; ++k) e_w_(d * lw_ + k) = sqrt_q_(k) * e(d * l_ + weighted_outputs_(k));
+  // g_j = Σ_{d ≤ N_p−j} X_dᵀ Q e_{d+j}
+  for (int j = 0; j < nc_; ++j) {
+    const Eigen::MatrixXd& x_wt = j + 1 < nc_ ? markov_wt_ : step_wt_;
+    detail::panel_product(x_wt.data(), x_wt.outerStride(), e_w_.data() + j * lw_, e_w_.size(), (np_ - j) * lw_,
+                          g.segment(j * m_, m_));
+  }
+}
+
+void SpcMoveResponse::add_response(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y) const {
+  for (int j = 0; j < nc_; ++j)
+    y.segment(j * l_, (np_ - j) * l_).noalias() += full(j + 1 == nc_).topRows((np_ - j) * l_) * x.segment(j * m_, m_);
+}
+
+void SpcMoveResponse::row(int r, int o, Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> out) const {
+  for (int j = 0; j < nc_; ++j) {
+    if (r > j)
+      out.segment(j * m_, m_) = full(j + 1 == nc_).row((r - j - 1) * l_ + o);
+    else
+      out.segment(j * m_, m_).setZero();
+  }
+}
+
+}  // namespace b747::control

@@ -1,0 +1,97 @@
+// SpcMoveResponse against the dense G of eq. 21, built here from its definition
+// (ŷ_{t+r} − y_free = Σ_{s<r} h_{r−s} u_{t+s}, u_{t+s} = ū_{min(s, N_c−1)}): GᵀQG, GᵀQe, Gx, the rows
+// of G and the step response agree to round-off.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "control/spc_move_response.h"
+#include "spc_test_plants.h"
+
+namespace b747::control {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+MatrixXd dense_prediction_matrix(const MatrixXd& h, int m, int l, int np, int nc) {
+  MatrixXd G = MatrixXd::Zero(np * l, nc * m);
+  for (int r = 1; r <= np; ++r)
+    for (int s = 0; s < r; ++s) G.block((r - 1) * l, std::min(s, nc - 1) * m, l, m) += h.middleRows((r - s - 1) * l, l);
+  return G;
+}
+
+double relative_error(const MatrixXd& a, const MatrixXd& b) { return (a - b).norm() / b.norm(); }
+
+struct Size {
+  int m, l, np, nc;
+  std::vector<double> q;
+};
+
+TEST(SpcMoveResponse, EqualsTheDensePredictionMatrix) {
+  const std::vector<Size> sizes = {
+      {4, 7, 50, 5, {1, 10, 0, 0.5, 0, 4, 0}},  // the benchmark's sizes and weights
+      {7, 7, 20, 5, {1, 10, 0, 0.5, 0, 4, 0}},
+      {7, 7, 50, 5, {2, 1, 1, 1, 1, 1, 3}},     // every output weighted
+      {3, 2, 9, 1, {1, 0}},                     // only the held move
+      {2, 3, 6, 6, {0, 5, 1}},                  // N_c = N_p
+      {5, 4, 12, 3, {0.5, 0, 2, 1}},            // m not a multiple of the tile
+  };
+  test::Normal normal(2024u);
+  for (const Size& z : sizes) {
+    SCOPED_TRACE("m " + std::to_string(z.m) + " l " + std::to_string(z.l) + " N_p " + std::to_string(z.np) +
+                 " N_c " + std::to_string(z.nc));
+    const int nu = z.nc * z.m;
+    const VectorXd q = Eigen::Map<const VectorXd>(z.q.data(), z.l);
+    // Markov parameters that decay like a stable plant's, so the step response does not dominate.
+    MatrixXd h = normal.matrix(z.np * z.l, z.m);
+    for (int d = 0; d < z.np; ++d) h.middleRows(d * z.l, z.l) *= std::pow(0.9, d);
+    const MatrixXd G = dense_prediction_matrix(h, z.m, z.l, z.np, z.nc);
+
+    SpcMoveResponse response(z.m, z.l, z.np, z.nc, q);
+    response.set_markov(h);
+
+    MatrixXd H0 = normal.matrix(nu, nu);
+    H0 = (H0 + H0.transpose()).eval();
+    MatrixXd H = MatrixXd::Constant(nu, nu, 7.0);
+    response.add_gram(H0, H);
+    const MatrixXd H_dense = H0 + G.transpose() * q.replicate(z.np, 1).asDiagonal() * G;
+    const MatrixXd lower = H.triangularView<Eigen::Lower>(), lower_dense = H_dense.triangularView<Eigen::Lower>();
+    EXPECT_LT(relative_error(lower, lower_dense), 1e-12);
+    for (int k = 0; k < z.nc; ++k)  // the diagonal blocks are written whole
+      EXPECT_LT(relative_error(H.block(k * z.m, k * z.m, z.m, z.m), H_dense.block(k * z.m, k * z.m, z.m, z.m)), 1e-12);
+
+    const VectorXd e = normal.vector(z.np * z.l);
+    VectorXd g(nu);
+    response.weighted_gradient(e, g);
+    EXPECT_LT(relative_error(g, G.transpose() * q.replicate(z.np, 1).asDiagonal() * e), 1e-12);
+
+    const VectorXd x = normal.vector(nu), y0 = normal.vector(z.np * z.l);
+    VectorXd y = y0;
+    response.add_response(x, y);
+    EXPECT_LT(relative_error(y, y0 + G * x), 1e-12);
+
+    MatrixXd rows = MatrixXd::Constant(z.np * z.l, nu, 7.0);  // written through a strided row
+    for (int r = 1; r <= z.np; ++r)
+      for (int o = 0; o < z.l; ++o) response.row(r, o, rows.row((r - 1) * z.l + o));
+    EXPECT_LT(relative_error(rows, G), 1e-12);
+
+    const MatrixXd held = dense_prediction_matrix(h, z.m, z.l, z.np, 1);  // one move held throughout
+    EXPECT_LT(relative_error(response.step_response(), held), 1e-12);
+  }
+}
+
+TEST(SpcMoveResponse, RejectsBadSizes) {
+  const VectorXd q = VectorXd::Ones(3);
+  EXPECT_THROW(SpcMoveResponse(2, 3, 5, 6, q), std::invalid_argument);
+  EXPECT_THROW(SpcMoveResponse(2, 4, 5, 2, q), std::invalid_argument);
+  EXPECT_THROW(SpcMoveResponse(2, 3, 5, 2, -q), std::invalid_argument);
+  SpcMoveResponse response(2, 3, 5, 2, q);
+  EXPECT_THROW(response.set_markov(MatrixXd::Zero(14, 2)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace b747::control
