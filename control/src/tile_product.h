@@ -16,22 +16,17 @@ constexpr int kTileCols = 4;
 
 constexpr int padded_rows(int rows) { return (rows + kTileRows - 1) / kTileRows * kTileRows; }
 
-template <int Cols>
-Eigen::Matrix<double, kTileRows, Cols> tile_product(const double* a, Eigen::Index a_stride, const double* b,
-                                                    Eigen::Index b_stride, Eigen::Index depth) {
+// The accumulator is a local that never escapes, so it stays in registers (returned by value,
+// it would live in the caller's memory and be stored on every step of k).
+template <int Cols, bool Accumulate>
+[[gnu::always_inline]] inline void tile_product_into(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
+                       Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
   using Column = Eigen::Matrix<double, kTileRows, 1>;
   Eigen::Matrix<double, kTileRows, Cols> c = Eigen::Matrix<double, kTileRows, Cols>::Zero();
   for (Eigen::Index k = 0; k < depth; ++k) {
     const Eigen::Map<const Column, Eigen::Aligned16> a_k(a + k * a_stride);
     for (int j = 0; j < Cols; ++j) c.col(j) += a_k * b[k + j * b_stride];
   }
-  return c;
-}
-
-template <int Cols, bool Accumulate>
-void tile_product_into(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
-                       Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
-  const auto c = tile_product<Cols>(a, a_stride, b, b_stride, depth);
   if constexpr (Accumulate)
     out += c.topRows(out.rows());
   else
@@ -41,7 +36,7 @@ void tile_product_into(const double* a, Eigen::Index a_stride, const double* b, 
 // out (≤ kTileRows × ≤ kTileCols) = (or +=) the top out.rows() rows of a·b; a has column stride
 // a_stride, b (depth × out.cols()) column stride b_stride.
 template <bool Accumulate = false>
-void tile_product(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
+[[gnu::always_inline]] inline void tile_product(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
                   Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
   switch (out.cols()) {
     case 1: tile_product_into<1, Accumulate>(a, a_stride, b, b_stride, depth, out); break;
@@ -54,7 +49,7 @@ void tile_product(const double* a, Eigen::Index a_stride, const double* b, Eigen
 // out (rows × cols, any size) = (or +=) a·b by tiles: a is padded_rows(out.rows()) × depth with
 // column stride a_stride, b is depth × out.cols() with column stride b_stride.
 template <bool Accumulate = false>
-void panel_product(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
+[[gnu::always_inline]] inline void panel_product(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
                    Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
   const Eigen::Index rows = out.rows(), cols = out.cols();
   for (Eigen::Index r = 0; r < rows; r += kTileRows)
