@@ -34,20 +34,22 @@ void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov
   if (markov.rows() != np_ * l_ || markov.cols() != m_)
     throw std::invalid_argument("SpcMoveResponse::set_markov: (N_p·l) × m");
   markov_ = markov;
-  step_.topRows(l_) = markov_.topRows(l_);
-  for (int d = 1; d < np_; ++d)
-    step_.middleRows(d * l_, l_) = step_.middleRows((d - 1) * l_, l_) + markov_.middleRows(d * l_, l_);
-  for (int d = 0; d < np_; ++d)
-    for (int k = 0; k < lw_; ++k) {
-      const int from = d * l_ + weighted_outputs_(k), to = d * lw_ + k;
-      markov_w_.row(to) = sqrt_q_(k) * markov_.row(from);
-      step_w_.row(to) = sqrt_q_(k) * step_.row(from);
-      markov_wt_.col(to).head(m_) = markov_w_.row(to).transpose();
-      step_wt_.col(to).head(m_) = step_w_.row(to).transpose();
-    }
+  // Column by column: every matrix here is column-major.
+  for (int c = 0; c < m_; ++c) {
+    double* h = &markov_(0, c);
+    double* S = &step_(0, c);
+    for (int i = 0; i < l_; ++i) S[i] = h[i];
+    for (int i = l_; i < np_ * l_; ++i) S[i] = S[i - l_] + h[i];
+    for (int d = 0; d < np_; ++d)
+      for (int k = 0; k < lw_; ++k) {
+        const int from = d * l_ + weighted_outputs_(k), to = d * lw_ + k;
+        markov_w_(to, c) = markov_wt_(c, to) = sqrt_q_(k) * h[from];
+        step_w_(to, c) = step_wt_(c, to) = sqrt_q_(k) * S[from];
+      }
+  }
 }
 
-void SpcMoveResponse::add_gram(const Eigen::Ref<const Eigen::MatrixXd>& H0, Eigen::Ref<Eigen::MatrixXd> H) {
+SPC_WIDE_KERNEL void SpcMoveResponse::add_gram(const Eigen::Ref<const Eigen::MatrixXd>& H0, Eigen::Ref<Eigen::MatrixXd> H) {
   const int free = nc_ - 1;
   const Eigen::Index ts = markov_wt_.outerStride(), ws = markov_w_.outerStride();
   // Free moves k ≥ j, lag s = k − j: Σ_{d ≤ N_p−k} h_dᵀ Q h_{d+s}, summed from the largest k (the
@@ -72,7 +74,7 @@ void SpcMoveResponse::add_gram(const Eigen::Ref<const Eigen::MatrixXd>& H0, Eige
   }
 }
 
-void SpcMoveResponse::weighted_gradient(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::VectorXd> g) {
+SPC_WIDE_KERNEL void SpcMoveResponse::weighted_gradient(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::VectorXd> g) {
   for (int d = 0; d < np_; ++d)
     for (int k = 0; k < lw_; ++k) e_w_(d * lw_ + k) = sqrt_q_(k) * e(d * l_ + weighted_outputs_(k));
   // g_j = Σ_{d ≤ N_p−j} X_dᵀ Q e_{d+j}

@@ -4,6 +4,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -26,7 +27,7 @@ double plane_norm(double a, double b) {
 
 // Column pair (u, v) ← (u, v)·[c·scale −s·scale; s c]ᵀ over `count` rows, i.e. the rotation
 // applied to [scale·u, v], with the scale folded into the coefficients: one pass, 4 products a row.
-void rotate_pair(double* u, double* v, Eigen::Index count, double c, double s, double scale) {
+SPC_WIDE_KERNEL void rotate_pair(double* u, double* v, Eigen::Index count, double c, double s, double scale) {
   const double cu = c * scale, su = s * scale;
   for (Eigen::Index i = 0; i < count; ++i) {
     const double ui = u[i], vi = v[i];
@@ -44,23 +45,25 @@ constexpr int kPanel = 4;
 // (row by row, the solve is one serial chain of dot products); the panel itself is then solved
 // directly.
 template <int Rhs>
-void solve_lower_transposed(const double* L, Eigen::Index ls, double* x, Eigen::Index xs, int n) {
-  using Pair = Eigen::Matrix<double, 2, 1>;
+SPC_WIDE_KERNEL void solve_lower_transposed(const double* L, Eigen::Index ls, double* x, Eigen::Index xs, int n) {
+  using Quad = detail::TileColumn;
+  constexpr int kWidth = static_cast<int>(sizeof(Quad) / sizeof(double));
   int end = n;  // rows [end, n) are solved
   int width = n % kPanel == 0 ? kPanel : n % kPanel;  // only the bottom panel may be narrower
   while (end > 0) {
     const int begin = end - width;
-    Pair acc[kPanel][Rhs];
+    Quad acc[kPanel][Rhs];
     for (auto& row : acc)
-      for (auto& a : row) a.setZero();
+      for (auto& a : row) a = Quad{};
     int j = end;
     if (width == kPanel) {  // the bottom panel has no solved rows below it
-      for (; j + 2 <= n; j += 2) {
-        Pair xj[Rhs];
-        for (int c = 0; c < Rhs; ++c) xj[c] = Eigen::Map<const Pair>(x + c * xs + j);
+      for (; j + kWidth <= n; j += kWidth) {
+        Quad xj[Rhs];
+        for (int c = 0; c < Rhs; ++c) std::memcpy(&xj[c], x + c * xs + j, sizeof(Quad));
         for (int i = 0; i < kPanel; ++i) {
-          const Eigen::Map<const Pair> l_ji(L + (begin + i) * ls + j);
-          for (int c = 0; c < Rhs; ++c) acc[i][c] += l_ji.cwiseProduct(xj[c]);
+          Quad l_ji;
+          std::memcpy(&l_ji, L + (begin + i) * ls + j, sizeof(Quad));
+          for (int c = 0; c < Rhs; ++c) acc[i][c] += l_ji * xj[c];
         }
       }
     }
@@ -68,8 +71,9 @@ void solve_lower_transposed(const double* L, Eigen::Index ls, double* x, Eigen::
       const double* l_i = L + (begin + i) * ls;
       for (int c = 0; c < Rhs; ++c) {
         double* x_c = x + c * xs;
-        double sum = acc[i][c].sum();
-        if (j < n) sum += l_i[j] * x_c[j];
+        const Quad& a = acc[i][c];
+        double sum = (a[0] + a[1]) + (a[2] + a[3]);
+        for (int k = j; k < n; ++k) sum += l_i[k] * x_c[k];
         for (int k = begin + i + 1; k < end; ++k) sum += l_i[k] * x_c[k];
         x_c[begin + i] = (x_c[begin + i] - sum) / l_i[begin + i];
       }
@@ -265,7 +269,7 @@ void SpcPredictor::solve_xi() {
 // h_d = Θᵘ_d + Σ_{τ=1..min(d−1,p)} Θʸ_τ h_{d−τ} (Θᵘ_d = 0 for d > p). Storing h_d at block
 // N_p − d makes [h_{d−1}; …; h_{d−τmax}] one contiguous block, so each h_d is one product, over
 // the lags that are not zero (d ≤ p has only d − 1 of them).
-void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
+SPC_WIDE_KERNEL void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
   // Lag τ multiplies block p − τ of w_p (oldest first); Θʸ_τ are its last l columns.
   for (int tau = 1; tau <= p_; ++tau)
     theta_y_.block(0, (tau - 1) * l_, l_, l_) = xiT.middleRows((p_ - tau) * q_ + m_, l_).transpose();

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cstring>
 
 namespace b747::control::detail {
 
@@ -14,23 +15,42 @@ namespace b747::control::detail {
 constexpr int kTileRows = 4;
 constexpr int kTileCols = 4;
 
+// The hot kernels are built twice, for the default ISA and for AVX2 (without FMA, so the
+// products and sums round exactly as in the default build); the loader picks one at start-up.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(B747_SPC_DEFAULT_ISA_ONLY)
+#define SPC_WIDE_KERNEL __attribute__((target_clones("avx2", "default")))
+#else
+#define SPC_WIDE_KERNEL
+#endif
+
 constexpr int padded_rows(int rows) { return (rows + kTileRows - 1) / kTileRows * kTileRows; }
 
-// The accumulator is a local that never escapes, so it stays in registers (returned by value,
-// it would live in the caller's memory and be stored on every step of k).
+// A column of the tile as a GCC vector: two SSE2 registers in the default build, one AVX2
+// register in a SPC_WIDE_KERNEL's wide clone.
+typedef double TileColumn __attribute__((vector_size(kTileRows * sizeof(double))));
+
+// The accumulators are locals that never escape, so they stay in registers (returned by value,
+// they would live in the caller's memory and be stored on every step of k). Each c(i, j) is one
+// chain of products and sums in k, the same at any vector width, so the result is bit-identical
+// whichever clone runs.
 template <int Cols, bool Accumulate>
-[[gnu::always_inline]] inline void tile_product_into(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
-                       Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
-  using Column = Eigen::Matrix<double, kTileRows, 1>;
-  Eigen::Matrix<double, kTileRows, Cols> c = Eigen::Matrix<double, kTileRows, Cols>::Zero();
+[[gnu::always_inline]] inline void tile_product_into(const double* a, Eigen::Index a_stride, const double* b,
+                                                     Eigen::Index b_stride, Eigen::Index depth,
+                                                     Eigen::Ref<Eigen::MatrixXd> out) {
+  TileColumn c[Cols];
+  for (int j = 0; j < Cols; ++j) c[j] = TileColumn{};
   for (Eigen::Index k = 0; k < depth; ++k) {
-    const Eigen::Map<const Column, Eigen::Aligned16> a_k(a + k * a_stride);
-    for (int j = 0; j < Cols; ++j) c.col(j) += a_k * b[k + j * b_stride];
+    TileColumn a_k;
+    std::memcpy(&a_k, a + k * a_stride, sizeof a_k);
+    for (int j = 0; j < Cols; ++j) c[j] += a_k * b[k + j * b_stride];
   }
-  if constexpr (Accumulate)
-    out += c.topRows(out.rows());
-  else
-    out = c.topRows(out.rows());
+  for (int j = 0; j < out.cols(); ++j)
+    for (int i = 0; i < out.rows(); ++i) {
+      if constexpr (Accumulate)
+        out(i, j) += c[j][i];
+      else
+        out(i, j) = c[j][i];
+    }
 }
 
 // out (≤ kTileRows × ≤ kTileCols) = (or +=) the top out.rows() rows of a·b; a has column stride
