@@ -49,7 +49,7 @@ void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov
   }
 }
 
-SPC_WIDE_KERNEL void SpcMoveResponse::add_gram(const Eigen::Ref<const Eigen::MatrixXd>& H0, Eigen::Ref<Eigen::MatrixXd> H) {
+void SpcMoveResponse::add_gram(const Eigen::Ref<const Eigen::MatrixXd>& H0, Eigen::Ref<Eigen::MatrixXd> H) {
   const int free = nc_ - 1;
   const Eigen::Index ts = markov_wt_.outerStride(), ws = markov_w_.outerStride();
   // Free moves k ≥ j, lag s = k − j: Σ_{d ≤ N_p−k} h_dᵀ Q h_{d+s}, summed from the largest k (the
@@ -59,8 +59,8 @@ SPC_WIDE_KERNEL void SpcMoveResponse::add_gram(const Eigen::Ref<const Eigen::Mat
     int done = 0;  // terms d = 1 … done are in acc_
     for (int k = free - 1; k >= s; --k) {
       const int n = np_ - k, j = k - s;
-      detail::panel_product<true>(markov_wt_.data() + done * lw_ * ts, ts, markov_w_.data() + (done + s) * lw_, ws,
-                                  (n - done) * lw_, acc_);
+      detail::panel_product(markov_wt_.data() + done * lw_ * ts, ts, markov_w_.data() + (done + s) * lw_, ws,
+                                  (n - done) * lw_, acc_, true);
       done = n;
       H.block(k * m_, j * m_, m_, m_) = H0.block(k * m_, j * m_, m_, m_) + acc_;
     }
@@ -69,19 +69,19 @@ SPC_WIDE_KERNEL void SpcMoveResponse::add_gram(const Eigen::Ref<const Eigen::Mat
   const int k = free, n = np_ - free;
   for (int j = 0; j <= free; ++j) {
     const Eigen::MatrixXd& x_w = j < free ? markov_w_ : step_w_;
-    detail::panel_product(step_wt_.data(), ts, x_w.data() + (k - j) * lw_, ws, n * lw_, acc_);
+    detail::panel_product(step_wt_.data(), ts, x_w.data() + (k - j) * lw_, ws, n * lw_, acc_, false);
     H.block(k * m_, j * m_, m_, m_) = H0.block(k * m_, j * m_, m_, m_) + acc_;
   }
 }
 
-SPC_WIDE_KERNEL void SpcMoveResponse::weighted_gradient(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::VectorXd> g) {
+void SpcMoveResponse::weighted_gradient(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::VectorXd> g) {
   for (int d = 0; d < np_; ++d)
     for (int k = 0; k < lw_; ++k) e_w_(d * lw_ + k) = sqrt_q_(k) * e(d * l_ + weighted_outputs_(k));
   // g_j = Σ_{d ≤ N_p−j} X_dᵀ Q e_{d+j}
   for (int j = 0; j < nc_; ++j) {
     const Eigen::MatrixXd& x_wt = j + 1 < nc_ ? markov_wt_ : step_wt_;
     detail::panel_product(x_wt.data(), x_wt.outerStride(), e_w_.data() + j * lw_, e_w_.size(), (np_ - j) * lw_,
-                          g.segment(j * m_, m_));
+                          g.segment(j * m_, m_), false);
   }
 }
 

@@ -4,7 +4,6 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -23,64 +22,6 @@ void require(bool ok, const char* what) {
 double plane_norm(double a, double b) {
   const double r = std::sqrt(a * a + b * b);
   return r > 1e-150 && r < 1e150 ? r : std::hypot(a, b);
-}
-
-// Column pair (u, v) ← (u, v)·[c·scale −s·scale; s c]ᵀ over `count` rows, i.e. the rotation
-// applied to [scale·u, v], with the scale folded into the coefficients: one pass, 4 products a row.
-SPC_WIDE_KERNEL void rotate_pair(double* u, double* v, Eigen::Index count, double c, double s, double scale) {
-  const double cu = c * scale, su = s * scale;
-  for (Eigen::Index i = 0; i < count; ++i) {
-    const double ui = u[i], vi = v[i];
-    u[i] = cu * ui + s * vi;
-    v[i] = c * vi - su * ui;
-  }
-}
-
-// Rows of x solved together in the back substitution below.
-constexpr int kPanel = 4;
-
-// x ← L⁻ᵀ x for Rhs columns of x (column stride xs), L the n × n lower-triangular matrix at `L`
-// (column stride ls). By panels of kPanel rows, from the bottom: the sums of a panel over the
-// rows already solved are a register-tiled product with kPanel·Rhs independent accumulators
-// (row by row, the solve is one serial chain of dot products); the panel itself is then solved
-// directly.
-template <int Rhs>
-SPC_WIDE_KERNEL void solve_lower_transposed(const double* L, Eigen::Index ls, double* x, Eigen::Index xs, int n) {
-  using Quad = detail::TileColumn;
-  constexpr int kWidth = static_cast<int>(sizeof(Quad) / sizeof(double));
-  int end = n;  // rows [end, n) are solved
-  int width = n % kPanel == 0 ? kPanel : n % kPanel;  // only the bottom panel may be narrower
-  while (end > 0) {
-    const int begin = end - width;
-    Quad acc[kPanel][Rhs];
-    for (auto& row : acc)
-      for (auto& a : row) a = Quad{};
-    int j = end;
-    if (width == kPanel) {  // the bottom panel has no solved rows below it
-      for (; j + kWidth <= n; j += kWidth) {
-        Quad xj[Rhs];
-        for (int c = 0; c < Rhs; ++c) std::memcpy(&xj[c], x + c * xs + j, sizeof(Quad));
-        for (int i = 0; i < kPanel; ++i) {
-          Quad l_ji;
-          std::memcpy(&l_ji, L + (begin + i) * ls + j, sizeof(Quad));
-          for (int c = 0; c < Rhs; ++c) acc[i][c] += l_ji * xj[c];
-        }
-      }
-    }
-    for (int i = width - 1; i >= 0; --i) {
-      const double* l_i = L + (begin + i) * ls;
-      for (int c = 0; c < Rhs; ++c) {
-        double* x_c = x + c * xs;
-        const Quad& a = acc[i][c];
-        double sum = (a[0] + a[1]) + (a[2] + a[3]);
-        for (int k = j; k < n; ++k) sum += l_i[k] * x_c[k];
-        for (int k = begin + i + 1; k < end; ++k) sum += l_i[k] * x_c[k];
-        x_c[begin + i] = (x_c[begin + i] - sum) / l_i[begin + i];
-      }
-    }
-    end = begin;
-    width = kPanel;
-  }
 }
 
 }  // namespace
@@ -194,7 +135,7 @@ void SpcPredictor::sweep(int first, double scale) {
     // c = a/r, s = b/r with [a b] = [scale·R_jj x_j] gives [a b]·[c −s; s c] = [r 0], r ≥ 0.
     const double a = scale * u[0], b = v[0];
     const double r = plane_norm(a, b);
-    rotate_pair(u + 1, v + 1, below, a / r, b / r, scale);
+    detail::rotate_pair(u + 1, v + 1, below, a / r, b / r, scale);
     u[0] = r;
     v[0] = 0.0;
   }
@@ -255,9 +196,8 @@ void SpcPredictor::update_xi() {
 // R11, two right-hand sides at a time. No inverse is formed.
 void SpcPredictor::solve_r11_transposed(Eigen::Ref<Eigen::MatrixXd> x) const {
   Eigen::Index c = 0;
-  for (; c + 2 <= x.cols(); c += 2)
-    solve_lower_transposed<2>(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_);
-  if (c < x.cols()) solve_lower_transposed<1>(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_);
+  for (; c + 2 <= x.cols(); c += 2) detail::solve_lower_transposed(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_, 2);
+  if (c < x.cols()) detail::solve_lower_transposed(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_, 1);
 }
 
 // Ξ₀ R11 = R21 ⇔ R11ᵀ Ξ₀ᵀ = R21ᵀ.
@@ -269,7 +209,7 @@ void SpcPredictor::solve_xi() {
 // h_d = Θᵘ_d + Σ_{τ=1..min(d−1,p)} Θʸ_τ h_{d−τ} (Θᵘ_d = 0 for d > p). Storing h_d at block
 // N_p − d makes [h_{d−1}; …; h_{d−τmax}] one contiguous block, so each h_d is one product, over
 // the lags that are not zero (d ≤ p has only d − 1 of them).
-SPC_WIDE_KERNEL void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
+void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
   // Lag τ multiplies block p − τ of w_p (oldest first); Θʸ_τ are its last l columns.
   for (int tau = 1; tau <= p_; ++tau)
     theta_y_.block(0, (tau - 1) * l_, l_, l_) = xiT.middleRows((p_ - tau) * q_ + m_, l_).transpose();
@@ -278,7 +218,7 @@ SPC_WIDE_KERNEL void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
     const int lags = std::min(d - 1, p_);
     if (lags > 0) {
       detail::panel_product(theta_y_.data(), theta_y_.outerStride(), &h_work_((np_ - d + 1) * l_, 0),
-                            h_work_.outerStride(), lags * l_, h);
+                            h_work_.outerStride(), lags * l_, h, false);
     } else {
       h.setZero();
     }

@@ -1,0 +1,196 @@
+#include "tile_product.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace b747::control::detail {
+
+namespace {
+
+typedef double Lanes2 __attribute__((vector_size(2 * sizeof(double))));
+typedef double Lanes4 __attribute__((vector_size(4 * sizeof(double))));
+
+// Four lanes in two SSE2 registers.
+struct QuadSse2 {
+  Lanes2 lo, hi;
+  void zero() { lo = hi = Lanes2{}; }
+  void load(const double* p) {
+    std::memcpy(&lo, p, sizeof lo);
+    std::memcpy(&hi, p + 2, sizeof hi);
+  }
+  void add_product(const QuadSse2& a, double b) {
+    lo += a.lo * b;
+    hi += a.hi * b;
+  }
+  void add_product(const QuadSse2& a, const QuadSse2& b) {
+    lo += a.lo * b.lo;
+    hi += a.hi * b.hi;
+  }
+  double lane(int i) const { return i < 2 ? lo[i] : hi[i - 2]; }
+  double sum() const { return (lo[0] + lo[1]) + (hi[0] + hi[1]); }
+};
+
+// Four lanes in one AVX2 register (only used inside the target("avx2") functions).
+struct QuadAvx2 {
+  Lanes4 v;
+  void zero() { v = Lanes4{}; }
+  void load(const double* p) { std::memcpy(&v, p, sizeof v); }
+  void add_product(const QuadAvx2& a, double b) { v += a.v * b; }
+  void add_product(const QuadAvx2& a, const QuadAvx2& b) { v += a.v * b.v; }
+  double lane(int i) const { return v[i]; }
+  double sum() const { return (v[0] + v[1]) + (v[2] + v[3]); }
+};
+
+// The accumulators are locals that never escape, so they stay in registers. Each c(i, j) is one
+// chain of products and sums in k.
+template <class Quad, int Cols>
+[[gnu::always_inline]] inline void tile(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
+                                        Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out, bool accumulate) {
+  Quad c[Cols];
+  for (auto& c_j : c) c_j.zero();
+  for (Eigen::Index k = 0; k < depth; ++k) {
+    Quad a_k;
+    a_k.load(a + k * a_stride);
+    for (int j = 0; j < Cols; ++j) c[j].add_product(a_k, b[k + j * b_stride]);
+  }
+  for (int j = 0; j < out.cols(); ++j)
+    for (int i = 0; i < out.rows(); ++i) {
+      if (accumulate)
+        out(i, j) += c[j].lane(i);
+      else
+        out(i, j) = c[j].lane(i);
+    }
+}
+
+template <class Quad>
+[[gnu::always_inline]] inline void panel_product_impl(const double* a, Eigen::Index a_stride, const double* b,
+                                                      Eigen::Index b_stride, Eigen::Index depth,
+                                                      Eigen::Ref<Eigen::MatrixXd> out, bool accumulate) {
+  const Eigen::Index rows = out.rows(), cols = out.cols();
+  for (Eigen::Index r = 0; r < rows; r += kTileRows)
+    for (Eigen::Index c = 0; c < cols; c += kTileCols) {
+      auto block = out.block(r, c, std::min<Eigen::Index>(kTileRows, rows - r), std::min<Eigen::Index>(kTileCols, cols - c));
+      const double* a_r = a + r;
+      const double* b_c = b + c * b_stride;
+      switch (block.cols()) {
+        case 1: tile<Quad, 1>(a_r, a_stride, b_c, b_stride, depth, block, accumulate); break;
+        case 2: tile<Quad, 2>(a_r, a_stride, b_c, b_stride, depth, block, accumulate); break;
+        case 3: tile<Quad, 3>(a_r, a_stride, b_c, b_stride, depth, block, accumulate); break;
+        default: tile<Quad, 4>(a_r, a_stride, b_c, b_stride, depth, block, accumulate); break;
+      }
+    }
+}
+
+// A plain loop: each row is independent, so the vectoriser widens it to the target's registers
+// without changing any result.
+[[gnu::always_inline]] inline void rotate_pair_impl(double* u, double* v, Eigen::Index count, double c, double s,
+                                                    double scale) {
+  const double cu = c * scale, su = s * scale;
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const double ui = u[i], vi = v[i];
+    u[i] = cu * ui + s * vi;
+    v[i] = c * vi - su * ui;
+  }
+}
+
+// Rows of x solved together in the back substitution.
+constexpr int kPanel = 4;
+
+// By panels of kPanel rows, from the bottom: the sums of a panel over the rows already solved
+// are a tiled product with kPanel·Rhs independent 4-lane accumulators (row by row, the solve is
+// one serial chain of dot products); the panel itself is then solved directly.
+template <class Quad, int Rhs>
+[[gnu::always_inline]] inline void solve_impl(const double* L, Eigen::Index ls, double* x, Eigen::Index xs, int n) {
+  constexpr int kLanes = 4;
+  int end = n;  // rows [end, n) are solved
+  int width = n % kPanel == 0 ? kPanel : n % kPanel;  // only the bottom panel may be narrower
+  while (end > 0) {
+    const int begin = end - width;
+    Quad acc[kPanel][Rhs];
+    for (auto& row : acc)
+      for (auto& a : row) a.zero();
+    int j = end;
+    if (width == kPanel) {  // the bottom panel has no solved rows below it
+      for (; j + kLanes <= n; j += kLanes) {
+        Quad xj[Rhs];
+        for (int c = 0; c < Rhs; ++c) xj[c].load(x + c * xs + j);
+        for (int i = 0; i < kPanel; ++i) {
+          Quad l_ji;
+          l_ji.load(L + (begin + i) * ls + j);
+          for (int c = 0; c < Rhs; ++c) acc[i][c].add_product(l_ji, xj[c]);
+        }
+      }
+    }
+    for (int i = width - 1; i >= 0; --i) {
+      const double* l_i = L + (begin + i) * ls;
+      for (int c = 0; c < Rhs; ++c) {
+        double* x_c = x + c * xs;
+        double sum = acc[i][c].sum();
+        for (int k = j; k < n; ++k) sum += l_i[k] * x_c[k];
+        for (int k = begin + i + 1; k < end; ++k) sum += l_i[k] * x_c[k];
+        x_c[begin + i] = (x_c[begin + i] - sum) / l_i[begin + i];
+      }
+    }
+    end = begin;
+    width = kPanel;
+  }
+}
+
+void panel_product_sse2(const double* a, Eigen::Index as, const double* b, Eigen::Index bs, Eigen::Index depth,
+                        Eigen::Ref<Eigen::MatrixXd> out, bool accumulate) {
+  panel_product_impl<QuadSse2>(a, as, b, bs, depth, out, accumulate);
+}
+__attribute__((target("avx2"))) void panel_product_avx2(const double* a, Eigen::Index as, const double* b,
+                                                        Eigen::Index bs, Eigen::Index depth,
+                                                        Eigen::Ref<Eigen::MatrixXd> out, bool accumulate) {
+  panel_product_impl<QuadAvx2>(a, as, b, bs, depth, out, accumulate);
+}
+
+void rotate_pair_sse2(double* u, double* v, Eigen::Index count, double c, double s, double scale) {
+  rotate_pair_impl(u, v, count, c, s, scale);
+}
+__attribute__((target("avx2"))) void rotate_pair_avx2(double* u, double* v, Eigen::Index count, double c, double s,
+                                                      double scale) {
+  rotate_pair_impl(u, v, count, c, s, scale);
+}
+
+void solve_sse2(const double* L, Eigen::Index ls, double* x, Eigen::Index xs, int n, int rhs) {
+  if (rhs == 2)
+    solve_impl<QuadSse2, 2>(L, ls, x, xs, n);
+  else
+    solve_impl<QuadSse2, 1>(L, ls, x, xs, n);
+}
+__attribute__((target("avx2"))) void solve_avx2(const double* L, Eigen::Index ls, double* x, Eigen::Index xs, int n,
+                                                int rhs) {
+  if (rhs == 2)
+    solve_impl<QuadAvx2, 2>(L, ls, x, xs, n);
+  else
+    solve_impl<QuadAvx2, 1>(L, ls, x, xs, n);
+}
+
+}  // namespace
+
+// -DB747_SPC_SSE2_KERNELS pins the SSE2 build (to time it, or to compare results with AVX2's).
+bool wide_kernels() {
+#ifdef B747_SPC_SSE2_KERNELS
+  return false;
+#else
+  static const bool wide = __builtin_cpu_supports("avx2");
+  return wide;
+#endif
+}
+
+void panel_product(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
+                   Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out, bool accumulate) {
+  (wide_kernels() ? panel_product_avx2 : panel_product_sse2)(a, a_stride, b, b_stride, depth, out, accumulate);
+}
+
+void rotate_pair(double* u, double* v, Eigen::Index count, double c, double s, double scale) {
+  (wide_kernels() ? rotate_pair_avx2 : rotate_pair_sse2)(u, v, count, c, s, scale);
+}
+
+void solve_lower_transposed(const double* L, Eigen::Index ls, double* x, Eigen::Index xs, int n, int rhs) {
+  (wide_kernels() ? solve_avx2 : solve_sse2)(L, ls, x, xs, n, rhs);
+}
+
+}  // namespace b747::control::detail
