@@ -41,44 +41,69 @@ struct QuadAvx2 {
   double sum() const { return (v[0] + v[1]) + (v[2] + v[3]); }
 };
 
-// The accumulators are locals that never escape, so they stay in registers. Each c(i, j) is one
-// chain of products and sums in k.
-template <class Quad, int Cols>
+// A tile of Quads·4 rows × Cols columns. The accumulators are locals that never escape, so they
+// stay in registers; each c(i, j) is one chain of products and sums in k whatever the tile's
+// shape, so the tiling does not change any result. AVX2 takes two quads a tile: 8 independent
+// accumulators hide the latency of the additions, which 4 do not (SSE2 would need 16 registers
+// for them and spill).
+template <class Quad, int Quads, int Cols>
 [[gnu::always_inline]] inline void tile(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
                                         Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out, bool accumulate) {
-  Quad c[Cols];
-  for (auto& c_j : c) c_j.zero();
+  Quad c[Quads][Cols];
+  for (auto& row : c)
+    for (auto& c_qj : row) c_qj.zero();
   for (Eigen::Index k = 0; k < depth; ++k) {
-    Quad a_k;
-    a_k.load(a + k * a_stride);
-    for (int j = 0; j < Cols; ++j) c[j].add_product(a_k, b[k + j * b_stride]);
+    Quad a_k[Quads];
+    for (int q = 0; q < Quads; ++q) a_k[q].load(a + k * a_stride + q * kTileRows);
+    for (int j = 0; j < Cols; ++j) {
+      const double b_kj = b[k + j * b_stride];
+      for (int q = 0; q < Quads; ++q) c[q][j].add_product(a_k[q], b_kj);
+    }
   }
   for (int j = 0; j < out.cols(); ++j)
     for (int i = 0; i < out.rows(); ++i) {
+      const double c_ij = c[i / kTileRows][j].lane(i % kTileRows);
       if (accumulate)
-        out(i, j) += c[j].lane(i);
+        out(i, j) += c_ij;
       else
-        out(i, j) = c[j].lane(i);
+        out(i, j) = c_ij;
     }
 }
 
-template <class Quad>
+template <class Quad, int Quads>
+[[gnu::always_inline]] inline void tile_row(const double* a, Eigen::Index a_stride, const double* b,
+                                            Eigen::Index b_stride, Eigen::Index depth,
+                                            Eigen::Ref<Eigen::MatrixXd> out, bool accumulate) {
+  const Eigen::Index cols = out.cols();
+  for (Eigen::Index c = 0; c < cols; c += kTileCols) {
+    auto block = out.middleCols(c, std::min<Eigen::Index>(kTileCols, cols - c));
+    const double* b_c = b + c * b_stride;
+    switch (block.cols()) {
+      case 1: tile<Quad, Quads, 1>(a, a_stride, b_c, b_stride, depth, block, accumulate); break;
+      case 2: tile<Quad, Quads, 2>(a, a_stride, b_c, b_stride, depth, block, accumulate); break;
+      case 3: tile<Quad, Quads, 3>(a, a_stride, b_c, b_stride, depth, block, accumulate); break;
+      default: tile<Quad, Quads, 4>(a, a_stride, b_c, b_stride, depth, block, accumulate); break;
+    }
+  }
+}
+
+template <class Quad, int MaxQuads>
 [[gnu::always_inline]] inline void panel_product_impl(const double* a, Eigen::Index a_stride, const double* b,
                                                       Eigen::Index b_stride, Eigen::Index depth,
                                                       Eigen::Ref<Eigen::MatrixXd> out, bool accumulate) {
-  const Eigen::Index rows = out.rows(), cols = out.cols();
-  for (Eigen::Index r = 0; r < rows; r += kTileRows)
-    for (Eigen::Index c = 0; c < cols; c += kTileCols) {
-      auto block = out.block(r, c, std::min<Eigen::Index>(kTileRows, rows - r), std::min<Eigen::Index>(kTileCols, cols - c));
-      const double* a_r = a + r;
-      const double* b_c = b + c * b_stride;
-      switch (block.cols()) {
-        case 1: tile<Quad, 1>(a_r, a_stride, b_c, b_stride, depth, block, accumulate); break;
-        case 2: tile<Quad, 2>(a_r, a_stride, b_c, b_stride, depth, block, accumulate); break;
-        case 3: tile<Quad, 3>(a_r, a_stride, b_c, b_stride, depth, block, accumulate); break;
-        default: tile<Quad, 4>(a_r, a_stride, b_c, b_stride, depth, block, accumulate); break;
-      }
+  const Eigen::Index rows = out.rows();
+  for (Eigen::Index r = 0; r < rows;) {
+    const Eigen::Index left = rows - r;
+    if (MaxQuads >= 2 && left > kTileRows) {
+      const Eigen::Index n = std::min<Eigen::Index>(2 * kTileRows, left);
+      tile_row<Quad, 2>(a + r, a_stride, b, b_stride, depth, out.middleRows(r, n), accumulate);
+      r += n;
+    } else {
+      const Eigen::Index n = std::min<Eigen::Index>(kTileRows, left);
+      tile_row<Quad, 1>(a + r, a_stride, b, b_stride, depth, out.middleRows(r, n), accumulate);
+      r += n;
     }
+  }
 }
 
 // A plain loop: each row is independent, so the vectoriser widens it to the target's registers
@@ -138,12 +163,12 @@ template <class Quad, int Rhs>
 
 void panel_product_sse2(const double* a, Eigen::Index as, const double* b, Eigen::Index bs, Eigen::Index depth,
                         Eigen::Ref<Eigen::MatrixXd> out, bool accumulate) {
-  panel_product_impl<QuadSse2>(a, as, b, bs, depth, out, accumulate);
+  panel_product_impl<QuadSse2, 1>(a, as, b, bs, depth, out, accumulate);
 }
 __attribute__((target("avx2"))) void panel_product_avx2(const double* a, Eigen::Index as, const double* b,
                                                         Eigen::Index bs, Eigen::Index depth,
                                                         Eigen::Ref<Eigen::MatrixXd> out, bool accumulate) {
-  panel_product_impl<QuadAvx2>(a, as, b, bs, depth, out, accumulate);
+  panel_product_impl<QuadAvx2, 2>(a, as, b, bs, depth, out, accumulate);
 }
 
 void rotate_pair_sse2(double* u, double* v, Eigen::Index count, double c, double s, double scale) {
