@@ -266,8 +266,9 @@ bool SpcPredictor::fit(bool initial) {
     return false;
   }
   xi_ = xiT_.transpose();
-  theta_y_accepted_ = theta_y_;
-  markov_ = markov_candidate_;
+  // The candidate buffers are rewritten whole by the next markov_from: swap rather than copy.
+  theta_y_accepted_.swap(theta_y_);
+  markov_.swap(markov_candidate_);
   return true;
 }
 
