@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "tile_product.h"
+#include "spc_kernels.h"
 
 namespace b747::control {
 

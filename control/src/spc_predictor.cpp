@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "tile_product.h"
+#include "spc_kernels.h"
 
 namespace b747::control {
 

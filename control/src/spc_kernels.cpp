@@ -1,4 +1,4 @@
-#include "tile_product.h"
+#include "spc_kernels.h"
 
 #include <algorithm>
 #include <cstring>
