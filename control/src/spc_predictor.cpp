@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "spc_kernels.h"
+
 namespace b747::control {
 
 namespace {
@@ -20,100 +22,6 @@ void require(bool ok, const char* what) {
 double plane_norm(double a, double b) {
   const double r = std::sqrt(a * a + b * b);
   return r > 1e-150 && r < 1e150 ? r : std::hypot(a, b);
-}
-
-// Column pair (u, v) ← (u, v)·[c·scale −s·scale; s c]ᵀ over `count` rows, i.e. the rotation
-// applied to [scale·u, v], with the scale folded into the coefficients: one pass, 4 products a row.
-void rotate_pair(double* u, double* v, Eigen::Index count, double c, double s, double scale) {
-  const double cu = c * scale, su = s * scale;
-  for (Eigen::Index i = 0; i < count; ++i) {
-    const double ui = u[i], vi = v[i];
-    u[i] = cu * ui + s * vi;
-    v[i] = c * vi - su * ui;
-  }
-}
-
-// Rows of the register tile of the Markov product (two SSE2 registers of doubles) and its most
-// columns; Θʸ is stored with its rows padded to a multiple of kTileRows.
-constexpr int kTileRows = 4;
-constexpr int kTileCols = 4;
-
-// c = Σ_k a(:, k) b(k, :) for a kTileRows × depth panel of a (column stride a_stride) and a
-// depth × Cols panel of b (column stride b_stride), accumulated in registers. Eigen's GEMM would
-// pack both operands on every call, which at l × (≤ p·l) by (≤ p·l) × m costs about as much as
-// the products.
-template <int Cols>
-Eigen::Matrix<double, kTileRows, Cols> tile_product(const double* a, Eigen::Index a_stride, const double* b,
-                                                    Eigen::Index b_stride, Eigen::Index depth) {
-  using Column = Eigen::Matrix<double, kTileRows, 1>;
-  Eigen::Matrix<double, kTileRows, Cols> c = Eigen::Matrix<double, kTileRows, Cols>::Zero();
-  for (Eigen::Index k = 0; k < depth; ++k) {
-    const Eigen::Map<const Column, Eigen::Aligned16> a_k(a + k * a_stride);
-    for (int j = 0; j < Cols; ++j) c.col(j) += a_k * b[k + j * b_stride];
-  }
-  return c;
-}
-
-template <int Cols>
-void tile_product_into(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
-                       Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
-  const auto c = tile_product<Cols>(a, a_stride, b, b_stride, depth);
-  out = c.topRows(out.rows());
-}
-
-// out (≤ kTileRows × ≤ kTileCols) = the top out.rows() rows of a·b.
-void tile_product(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
-                  Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out) {
-  switch (out.cols()) {
-    case 1: tile_product_into<1>(a, a_stride, b, b_stride, depth, out); break;
-    case 2: tile_product_into<2>(a, a_stride, b, b_stride, depth, out); break;
-    case 3: tile_product_into<3>(a, a_stride, b, b_stride, depth, out); break;
-    default: tile_product_into<4>(a, a_stride, b, b_stride, depth, out); break;
-  }
-}
-
-// Rows of x solved together in the back substitution below.
-constexpr int kPanel = 4;
-
-// x ← L⁻ᵀ x for Rhs columns of x (column stride xs), L the n × n lower-triangular matrix at `L`
-// (column stride ls). By panels of kPanel rows, from the bottom: the sums of a panel over the
-// rows already solved are a register-tiled product with kPanel·Rhs independent accumulators
-// (row by row, the solve is one serial chain of dot products); the panel itself is then solved
-// directly.
-template <int Rhs>
-void solve_lower_transposed(const double* L, Eigen::Index ls, double* x, Eigen::Index xs, int n) {
-  using Pair = Eigen::Matrix<double, 2, 1>;
-  int end = n;  // rows [end, n) are solved
-  int width = n % kPanel == 0 ? kPanel : n % kPanel;  // only the bottom panel may be narrower
-  while (end > 0) {
-    const int begin = end - width;
-    Pair acc[kPanel][Rhs];
-    for (auto& row : acc)
-      for (auto& a : row) a.setZero();
-    int j = end;
-    if (width == kPanel) {  // the bottom panel has no solved rows below it
-      for (; j + 2 <= n; j += 2) {
-        Pair xj[Rhs];
-        for (int c = 0; c < Rhs; ++c) xj[c] = Eigen::Map<const Pair>(x + c * xs + j);
-        for (int i = 0; i < kPanel; ++i) {
-          const Eigen::Map<const Pair> l_ji(L + (begin + i) * ls + j);
-          for (int c = 0; c < Rhs; ++c) acc[i][c] += l_ji.cwiseProduct(xj[c]);
-        }
-      }
-    }
-    for (int i = width - 1; i >= 0; --i) {
-      const double* l_i = L + (begin + i) * ls;
-      for (int c = 0; c < Rhs; ++c) {
-        double* x_c = x + c * xs;
-        double sum = acc[i][c].sum();
-        if (j < n) sum += l_i[j] * x_c[j];
-        for (int k = begin + i + 1; k < end; ++k) sum += l_i[k] * x_c[k];
-        x_c[begin + i] = (x_c[begin + i] - sum) / l_i[begin + i];
-      }
-    }
-    end = begin;
-    width = kPanel;
-  }
 }
 
 }  // namespace
@@ -139,9 +47,8 @@ SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& par
   R0_.setZero(n_, n_);
   xiT_.setZero(nr_, l_);
   xi_.setZero(l_, nr_);
-  const int padded_rows = (l_ + kTileRows - 1) / kTileRows * kTileRows;
-  theta_y_.setZero(padded_rows, p_ * l_);
-  theta_y_accepted_.setZero(padded_rows, p_ * l_);
+  theta_y_.setZero(detail::padded_rows(l_), p_ * l_);
+  theta_y_accepted_.setZero(detail::padded_rows(l_), p_ * l_);
   h_work_.setZero(np_ * l_, m_);
   markov_candidate_.setZero(np_ * l_, m_);
   markov_.setZero(np_ * l_, m_);
@@ -228,7 +135,7 @@ void SpcPredictor::sweep(int first, double scale) {
     // c = a/r, s = b/r with [a b] = [scale·R_jj x_j] gives [a b]·[c −s; s c] = [r 0], r ≥ 0.
     const double a = scale * u[0], b = v[0];
     const double r = plane_norm(a, b);
-    rotate_pair(u + 1, v + 1, below, a / r, b / r, scale);
+    detail::rotate_pair(u + 1, v + 1, below, a / r, b / r, scale);
     u[0] = r;
     v[0] = 0.0;
   }
@@ -289,9 +196,8 @@ void SpcPredictor::update_xi() {
 // R11, two right-hand sides at a time. No inverse is formed.
 void SpcPredictor::solve_r11_transposed(Eigen::Ref<Eigen::MatrixXd> x) const {
   Eigen::Index c = 0;
-  for (; c + 2 <= x.cols(); c += 2)
-    solve_lower_transposed<2>(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_);
-  if (c < x.cols()) solve_lower_transposed<1>(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_);
+  for (; c + 2 <= x.cols(); c += 2) detail::solve_lower_transposed(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_, 2);
+  if (c < x.cols()) detail::solve_lower_transposed(W_.data(), W_.outerStride(), &x(0, c), x.outerStride(), nr_, 1);
 }
 
 // Ξ₀ R11 = R21 ⇔ R11ᵀ Ξ₀ᵀ = R21ᵀ.
@@ -311,12 +217,8 @@ void SpcPredictor::markov_from(const Eigen::MatrixXd& xiT) {
     auto h = h_work_.middleRows((np_ - d) * l_, l_);
     const int lags = std::min(d - 1, p_);
     if (lags > 0) {
-      const double* b = &h_work_((np_ - d + 1) * l_, 0);
-      for (int r = 0; r < l_; r += kTileRows)
-        for (int c = 0; c < m_; c += kTileCols)
-          tile_product(&theta_y_(r, 0), theta_y_.outerStride(), b + c * h_work_.outerStride(),
-                       h_work_.outerStride(), lags * l_,
-                       h.block(r, c, std::min(kTileRows, l_ - r), std::min(kTileCols, m_ - c)));
+      detail::panel_product(theta_y_.data(), theta_y_.outerStride(), &h_work_((np_ - d + 1) * l_, 0),
+                            h_work_.outerStride(), lags * l_, h, false);
     } else {
       h.setZero();
     }
@@ -364,8 +266,9 @@ bool SpcPredictor::fit(bool initial) {
     return false;
   }
   xi_ = xiT_.transpose();
-  theta_y_accepted_ = theta_y_;
-  markov_ = markov_candidate_;
+  // The candidate buffers are rewritten whole by the next markov_from: swap rather than copy.
+  theta_y_accepted_.swap(theta_y_);
+  markov_.swap(markov_candidate_);
   return true;
 }
 
