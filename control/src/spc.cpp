@@ -397,7 +397,8 @@ void Spc::note_limit_usage() {
 const Eigen::VectorXd& Spc::step(const Eigen::Ref<const Eigen::VectorXd>& y_meas,
                                  const Eigen::Ref<const Eigen::VectorXd>& r) {
   require(r.size() == l_, "Spc::step: reference of size l");
-  for (int k = 0; k < np_; ++k) r_s_.segment(k * l_, l_) = (r - y0_).cwiseQuotient(sy_);
+  r_s_.head(l_) = (r - y0_).cwiseQuotient(sy_);  // scaled once, copied to the other N_p − 1 steps
+  for (int k = 1; k < np_; ++k) r_s_.segment(k * l_, l_) = r_s_.head(l_);
   return run_step(y_meas);
 }
 

@@ -33,13 +33,13 @@ SpcMoveResponse::SpcMoveResponse(int num_inputs, int num_outputs, int prediction
 void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov) {
   if (markov.rows() != np_ * l_ || markov.cols() != m_)
     throw std::invalid_argument("SpcMoveResponse::set_markov: (N_p·l) × m");
-  markov_ = markov;
-  // Column by column: every matrix here is column-major.
+  // Column by column (every matrix here is column-major), copying h in the pass that sums S.
   for (int c = 0; c < m_; ++c) {
+    const double* h_in = markov.col(c).data();
     double* h = &markov_(0, c);
     double* S = &step_(0, c);
-    for (int i = 0; i < l_; ++i) S[i] = h[i];
-    for (int i = l_; i < np_ * l_; ++i) S[i] = S[i - l_] + h[i];
+    for (int i = 0; i < l_; ++i) S[i] = h[i] = h_in[i];
+    for (int i = l_; i < np_ * l_; ++i) S[i] = S[i - l_] + (h[i] = h_in[i]);
     for (int d = 0; d < np_; ++d)
       for (int k = 0; k < lw_; ++k) {
         const int from = d * l_ + weighted_outputs_(k), to = d * lw_ + k;

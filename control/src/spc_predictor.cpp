@@ -54,6 +54,7 @@ SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& par
   markov_.setZero(np_ * l_, m_);
   y_future_.setZero((np_ + 1) * l_);
   solve_work_.setZero(l_);
+  padded_work_.setZero(detail::padded_rows(l_));
 }
 
 void SpcPredictor::initialise(const Eigen::Ref<const Eigen::MatrixXd>& u,
@@ -286,13 +287,17 @@ void SpcPredictor::free_response(const Eigen::Ref<const Eigen::VectorXd>& window
                                  Eigen::Ref<Eigen::VectorXd> y_free) {
   require(window.size() == p_ * q_ && y_free.size() == np_ * l_, "SpcPredictor::free_response: sizes");
   y_future_.tail(l_) = window.tail(l_);  // y_t
+  // Θʸ with its zero pad rows: a whole number of SIMD packets per column, no scalar row (each
+  // row's sum runs over the columns in the same order, so the first l rows are unchanged).
+  auto y_padded = padded_work_.head(theta_y_accepted_.rows());
+  auto y_next_work = padded_work_.head(l_);
   for (int r = 1; r <= np_; ++r) {
-    auto y_next = y_future_.segment((np_ - r) * l_, l_);
     const int recent = std::min(r, p_);
-    y_next.noalias() = theta_y_accepted_.topLeftCorner(l_, recent * l_) * y_future_.segment((np_ - r + 1) * l_, recent * l_);
-    if (r < p_) y_next.noalias() += xi_.leftCols((p_ - r) * q_) * window.segment((r - 1) * q_, (p_ - r) * q_);
-    if (params_.estimate_offset) y_next += xi_.col(nr_ - 1);
-    y_free.segment((r - 1) * l_, l_) = y_next;
+    y_padded.noalias() = theta_y_accepted_.leftCols(recent * l_) * y_future_.segment((np_ - r + 1) * l_, recent * l_);
+    if (r < p_) y_next_work.noalias() += xi_.leftCols((p_ - r) * q_) * window.segment((r - 1) * q_, (p_ - r) * q_);
+    if (params_.estimate_offset) y_next_work += xi_.col(nr_ - 1);
+    y_future_.segment((np_ - r) * l_, l_) = y_next_work;
+    y_free.segment((r - 1) * l_, l_) = y_next_work;
   }
 }
 

@@ -124,6 +124,7 @@ class SpcPredictor {
   Eigen::MatrixXd markov_candidate_, markov_;
   Eigen::VectorXd y_future_;  // free-response work: ŷ_{t+s} at block N_p − s, s = 0 … N_p
   Eigen::VectorXd solve_work_;  // l
+  Eigen::VectorXd padded_work_;  // padded_rows(l): one free-response step, pad rows included
 
   double n_eff_ = 0.0;
   double growth_ratio_ = 0.0;
