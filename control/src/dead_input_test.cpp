@@ -25,7 +25,7 @@ void DeadInputTest::clear() {
 
 void DeadInputTest::add(const SpcPredictor& predictor, const Eigen::Ref<const Eigen::VectorXd>& past_window,
                         const Eigen::Ref<const Eigen::VectorXd>& innovation) {
-  const Eigen::MatrixXd& xi = predictor.xi();
+  const auto xi = predictor.xi();
   e_ = innovation;
   predictor.whiten(e_);
   auto row = terms_.row(next_);

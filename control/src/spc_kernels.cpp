@@ -26,6 +26,10 @@ struct QuadSse2 {
     lo += a.lo * b.lo;
     hi += a.hi * b.hi;
   }
+  void add(const QuadSse2& a) {
+    lo += a.lo;
+    hi += a.hi;
+  }
   double lane(int i) const { return i < 2 ? lo[i] : hi[i - 2]; }
   double sum() const { return (lo[0] + lo[1]) + (hi[0] + hi[1]); }
 };
@@ -37,6 +41,7 @@ struct QuadAvx2 {
   void load(const double* p) { std::memcpy(&v, p, sizeof v); }
   void add_product(const QuadAvx2& a, double b) { v += a.v * b; }
   void add_product(const QuadAvx2& a, const QuadAvx2& b) { v += a.v * b.v; }
+  void add(const QuadAvx2& a) { v += a.v; }
   double lane(int i) const { return v[i]; }
   double sum() const { return (v[0] + v[1]) + (v[2] + v[3]); }
 };
@@ -106,6 +111,58 @@ template <class Quad, int MaxQuads>
   }
 }
 
+// Partial sums of a matrix-vector product per row: k mod kPhases. One chain per row would wait
+// on each addition's latency; kPhases·Quads independent chains keep the adder busy.
+constexpr int kPhases = 4;
+
+// Quads·4 rows of out (+)= a·x; each row's sum is (s₀ + s₁) + (s₂ + s₃) with s_j the sum over
+// k ≡ j (mod 4) in order of k, whatever Quads is.
+template <class Quad, int Quads>
+[[gnu::always_inline]] inline void matvec_rows(const double* a, Eigen::Index a_stride, const double* x,
+                                               Eigen::Index depth, double* out, int rows, bool accumulate) {
+  Quad s[kPhases][Quads];
+  for (auto& phase : s)
+    for (auto& s_q : phase) s_q.zero();
+  Eigen::Index k = 0;
+  for (; k + kPhases <= depth; k += kPhases)
+    for (int j = 0; j < kPhases; ++j)
+      for (int q = 0; q < Quads; ++q) {
+        Quad a_k;
+        a_k.load(a + (k + j) * a_stride + q * kTileRows);
+        s[j][q].add_product(a_k, x[k + j]);
+      }
+  for (int j = 0; k < depth; ++k, ++j)
+    for (int q = 0; q < Quads; ++q) {
+      Quad a_k;
+      a_k.load(a + k * a_stride + q * kTileRows);
+      s[j][q].add_product(a_k, x[k]);
+    }
+  for (int q = 0; q < Quads; ++q) {
+    s[0][q].add(s[1][q]);
+    s[2][q].add(s[3][q]);
+    s[0][q].add(s[2][q]);
+    for (int i = 0; i < kTileRows && q * kTileRows + i < rows; ++i) {
+      double& o = out[q * kTileRows + i];
+      o = accumulate ? o + s[0][q].lane(i) : s[0][q].lane(i);
+    }
+  }
+}
+
+template <class Quad, int MaxQuads>
+[[gnu::always_inline]] inline void matvec_impl(const double* a, Eigen::Index a_stride, const double* x,
+                                               Eigen::Index depth, double* out, int rows, bool accumulate) {
+  for (int r = 0; r < rows;) {
+    const int left = rows - r;
+    if (MaxQuads >= 2 && left > kTileRows) {
+      matvec_rows<Quad, 2>(a + r, a_stride, x, depth, out + r, std::min(2 * kTileRows, left), accumulate);
+      r += 2 * kTileRows;
+    } else {
+      matvec_rows<Quad, 1>(a + r, a_stride, x, depth, out + r, std::min(kTileRows, left), accumulate);
+      r += kTileRows;
+    }
+  }
+}
+
 // A plain loop: each row is independent, so the vectoriser widens it to the target's registers
 // without changing any result.
 [[gnu::always_inline]] inline void rotate_pair_impl(double* u, double* v, Eigen::Index count, double c, double s,
@@ -171,6 +228,15 @@ __attribute__((target("avx2"))) void panel_product_avx2(const double* a, Eigen::
   panel_product_impl<QuadAvx2, 2>(a, as, b, bs, depth, out, accumulate);
 }
 
+void matvec_sse2(const double* a, Eigen::Index as, const double* x, Eigen::Index depth, double* out, int rows,
+                 bool accumulate) {
+  matvec_impl<QuadSse2, 1>(a, as, x, depth, out, rows, accumulate);
+}
+__attribute__((target("avx2"))) void matvec_avx2(const double* a, Eigen::Index as, const double* x,
+                                                 Eigen::Index depth, double* out, int rows, bool accumulate) {
+  matvec_impl<QuadAvx2, 2>(a, as, x, depth, out, rows, accumulate);
+}
+
 void rotate_pair_sse2(double* u, double* v, Eigen::Index count, double c, double s, double scale) {
   rotate_pair_impl(u, v, count, c, s, scale);
 }
@@ -208,6 +274,11 @@ bool wide_kernels() {
 void panel_product(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
                    Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out, bool accumulate) {
   (wide_kernels() ? panel_product_avx2 : panel_product_sse2)(a, a_stride, b, b_stride, depth, out, accumulate);
+}
+
+void matvec(const double* a, Eigen::Index a_stride, const double* x, Eigen::Index depth, double* out, int rows,
+            bool accumulate) {
+  (wide_kernels() ? matvec_avx2 : matvec_sse2)(a, a_stride, x, depth, out, rows, accumulate);
 }
 
 void rotate_pair(double* u, double* v, Eigen::Index count, double c, double s, double scale) {

@@ -1,6 +1,6 @@
 // The SPC's hot kernels: the register-tiled small product of the Markov recursion and the
-// structured GᵀQG, the Givens rotation of a column pair, and the panelled back substitution of
-// the gains. Eigen's GEMM would pack both operands on every call, which at these sizes (a few
+// structured GᵀQG, the matrix-vector product of the free response, the Givens rotation of a
+// column pair, and the panelled back substitution of the gains. Eigen's GEMM would pack both operands on every call, which at these sizes (a few
 // rows and columns, depth ≤ a few hundred) costs about as much as the product.
 //
 // Each kernel is built twice, for SSE2 (the x86-64 baseline) and for AVX2 without FMA, and the
@@ -24,6 +24,10 @@ constexpr int padded_rows(int rows) { return (rows + kTileRows - 1) / kTileRows 
 // a_stride, b is depth × out.cols() with column stride b_stride.
 void panel_product(const double* a, Eigen::Index a_stride, const double* b, Eigen::Index b_stride,
                    Eigen::Index depth, Eigen::Ref<Eigen::MatrixXd> out, bool accumulate);
+
+// out[0, rows) = a·x, or += a·x: a is padded_rows(rows) × depth with column stride a_stride.
+void matvec(const double* a, Eigen::Index a_stride, const double* x, Eigen::Index depth, double* out, int rows,
+            bool accumulate);
 
 // Column pair (u, v) ← (u, v)·[c·scale −s·scale; s c]ᵀ over `count` rows, i.e. the rotation
 // applied to [scale·u, v], with the scale folded into the coefficients: one pass, 4 products a row.

@@ -46,7 +46,7 @@ SpcPredictor::SpcPredictor(int num_inputs, int num_outputs, const SpcParams& par
   innovations_.setZero(l_, gain_rows_);
   R0_.setZero(n_, n_);
   xiT_.setZero(nr_, l_);
-  xi_.setZero(l_, nr_);
+  xi_.setZero(detail::padded_rows(l_), nr_);
   theta_y_.setZero(detail::padded_rows(l_), p_ * l_);
   theta_y_accepted_.setZero(detail::padded_rows(l_), p_ * l_);
   h_work_.setZero(np_ * l_, m_);
@@ -266,7 +266,7 @@ bool SpcPredictor::fit(bool initial) {
     ++rejected_;
     return false;
   }
-  xi_ = xiT_.transpose();
+  xi_.topRows(l_) = xiT_.transpose();
   // The candidate buffers are rewritten whole by the next markov_from: swap rather than copy.
   theta_y_accepted_.swap(theta_y_);
   markov_.swap(markov_candidate_);
@@ -275,7 +275,7 @@ bool SpcPredictor::fit(bool initial) {
 
 void SpcPredictor::predict_one(const Eigen::Ref<const Eigen::VectorXd>& past_window,
                                Eigen::Ref<Eigen::VectorXd> y_hat) const {
-  y_hat.noalias() = xi_.leftCols(p_ * q_) * past_window;
+  y_hat.noalias() = xi_.topLeftCorner(l_, p_ * q_) * past_window;
   if (params_.estimate_offset) y_hat += xi_.col(nr_ - 1);
 }
 
@@ -287,17 +287,17 @@ void SpcPredictor::free_response(const Eigen::Ref<const Eigen::VectorXd>& window
                                  Eigen::Ref<Eigen::VectorXd> y_free) {
   require(window.size() == p_ * q_ && y_free.size() == np_ * l_, "SpcPredictor::free_response: sizes");
   y_future_.tail(l_) = window.tail(l_);  // y_t
-  // Θʸ with its zero pad rows: a whole number of SIMD packets per column, no scalar row (each
-  // row's sum runs over the columns in the same order, so the first l rows are unchanged).
-  auto y_padded = padded_work_.head(theta_y_accepted_.rows());
-  auto y_next_work = padded_work_.head(l_);
+  double* y_next = padded_work_.data();
   for (int r = 1; r <= np_; ++r) {
     const int recent = std::min(r, p_);
-    y_padded.noalias() = theta_y_accepted_.leftCols(recent * l_) * y_future_.segment((np_ - r + 1) * l_, recent * l_);
-    if (r < p_) y_next_work.noalias() += xi_.leftCols((p_ - r) * q_) * window.segment((r - 1) * q_, (p_ - r) * q_);
-    if (params_.estimate_offset) y_next_work += xi_.col(nr_ - 1);
-    y_future_.segment((np_ - r) * l_, l_) = y_next_work;
-    y_free.segment((r - 1) * l_, l_) = y_next_work;
+    detail::matvec(theta_y_accepted_.data(), theta_y_accepted_.outerStride(), &y_future_((np_ - r + 1) * l_),
+                   recent * l_, y_next, l_, false);
+    if (r < p_)
+      detail::matvec(xi_.data(), xi_.outerStride(), window.data() + (r - 1) * q_, (p_ - r) * q_, y_next, l_, true);
+    auto y_next_r = padded_work_.head(l_);
+    if (params_.estimate_offset) y_next_r += xi_.col(nr_ - 1).head(l_);
+    y_future_.segment((np_ - r) * l_, l_) = y_next_r;
+    y_free.segment((r - 1) * l_, l_) = y_next_r;
   }
 }
 

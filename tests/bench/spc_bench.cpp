@@ -149,12 +149,15 @@ void time_steps(benchmark::State& state, const Spc& spc, Step step) {
 }
 
 // The whole 10 Hz step in closed loop: innovation, update, refit, free response, QP set-up and
-// solve. The plant runs between the timed steps.
-void BM_SpcStep(benchmark::State& state, int m, int np) {
+// solve. The plant runs between the timed steps. With output_bounds every output is softly
+// bounded at ±10 (the references are ±0.5: the bounds are not reached, their rows only cost), as the flight
+// configurations bound every output: the QP then carries 2·N_p·l more rows.
+void BM_SpcStep(benchmark::State& state, int m, int np, bool output_bounds) {
   test::Normal normal(5u + static_cast<unsigned>(m));
   test::InnovationPlant plant = bench_plant(m, normal);
   const Data data = record(plant, normal, kColumns + kPast);
   Spc spc = make_spc(m, np, data);
+  if (output_bounds) spc.set_output_limits(VectorXd::Constant(kOutputs, -10.0), VectorXd::Constant(kOutputs, 10.0));
   VectorXd r = VectorXd::Zero(kOutputs), e = VectorXd::Zero(kOutputs), u = VectorXd::Zero(m);
   long k = 0;
   time_steps(state, spc, [&] {
@@ -244,7 +247,10 @@ const bool kStepsRegistered = [] {
   for (int m : {4, 7})
     for (int np : {20, 50}) {
       const std::string size = "/m" + std::to_string(m) + "/Np" + std::to_string(np);
-      benchmark::RegisterBenchmark(("BM_SpcStep" + size).c_str(), BM_SpcStep, m, np)
+      benchmark::RegisterBenchmark(("BM_SpcStep" + size).c_str(), BM_SpcStep, m, np, false)
+          ->UseManualTime()
+          ->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("BM_SpcStepOutputBounds" + size).c_str(), BM_SpcStep, m, np, true)
           ->UseManualTime()
           ->Unit(benchmark::kMicrosecond);
       benchmark::RegisterBenchmark(("BM_SpcStepSaturated" + size).c_str(), BM_SpcStepSaturated, m, np)

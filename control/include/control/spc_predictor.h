@@ -67,7 +67,7 @@ class SpcPredictor {
 
   // Accepted predictor: Ξ₀ (l × regressor_size), Markov parameters h_1..h_{N_p} stacked
   // ((N_p·l) × m, block d−1 = h_d).
-  const Eigen::MatrixXd& xi() const { return xi_; }
+  auto xi() const { return xi_.topRows(l_); }
   const Eigen::MatrixXd& markov() const { return markov_; }
   auto factor() const { return W_.topLeftCorner(n_, n_); }  // lower triangular, diagonal ≥ 0
   const Eigen::MatrixXd& prior_factor() const { return R0_; }
@@ -117,7 +117,7 @@ class SpcPredictor {
   Eigen::MatrixXd innovations_;  // l × gain_rows_: the a-priori errors e_c
   Eigen::MatrixXd R0_;       // prior-floor target
   Eigen::MatrixXd xiT_;      // candidate Ξ₀ᵀ (regressor_size × l)
-  Eigen::MatrixXd xi_;       // accepted Ξ₀ (l × regressor_size)
+  Eigen::MatrixXd xi_;       // accepted Ξ₀ and zero pad rows (padded_rows(l) × regressor_size)
   Eigen::MatrixXd theta_y_;  // [Θʸ_1 … Θʸ_p] of the candidate (l × p·l), rows padded with zeros
   Eigen::MatrixXd theta_y_accepted_;  // the same of the accepted Ξ₀
   Eigen::MatrixXd h_work_;            // (N_p·l) × m, h_d at block N_p − d
