@@ -134,6 +134,7 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
     }
   }
   A_(4 * nu, nu) = -1.0;
+  A_.bottomRows(2 * np_ * l_).col(nu).setConstant(-1.0);
   b_.setConstant(kInf);
   b_(4 * nu) = 0.0;
 
@@ -209,9 +210,6 @@ void Spc::set_output_limits(const Eigen::Ref<const Eigen::VectorXd>& y_min,
   require((y_min.array() <= y_max.array()).all(), "Spc::set_output_limits: y_min <= y_max");
   y_min_ = (y_min - y0_).cwiseQuotient(sy_);
   y_max_ = (y_max - y0_).cwiseQuotient(sy_);
-  // Rows of unbounded outputs stay zero with b = +inf (inactive).
-  A_.bottomRows(2 * np_ * l_).setZero();
-  b_.tail(2 * np_ * l_).setConstant(kInf);
   output_bounds_ = (y_min_.array().isFinite() || y_max_.array().isFinite()).any();
 }
 
@@ -334,24 +332,16 @@ void Spc::build_qp() {
   b_.segment(2 * nu, m_) += u_prev_;
   b_.segment(3 * nu, m_) -= u_prev_;
 
-  for (int r = 0; r < np_; ++r)
-    for (int o = 0; o < l_; ++o) {
-      const int hi_row = 4 * nu + 1 + r * l_ + o, lo_row = hi_row + np_ * l_;
-      const double y_free = y_free_(r * l_ + o);
-      const bool upper = std::isfinite(y_max_(o)), lower = std::isfinite(y_min_(o));
-      if (!upper && !lower) continue;
-      auto g_row = A_.row(upper ? hi_row : lo_row).head(nu);
-      response_.row(r + 1, o, g_row);
-      if (upper) {
-        A_(hi_row, nu) = -1.0;
-        b_(hi_row) = y_max_(o) - y_free;
-      }
-      if (lower) {
-        A_.row(lo_row).head(nu) = -g_row;
-        A_(lo_row, nu) = -1.0;
-        b_(lo_row) = -y_min_(o) + y_free;
-      }
-    }
+  if (!output_bounds_) return;
+  // [G −1] ≤ y_max − y_free and [−G −1] ≤ y_free − y_min, every output: a side without a bound
+  // gets b = +∞ and the QP skips its row. G is written by columns (contiguous copies).
+  const int hi0 = 4 * nu + 1, lo0 = hi0 + np_ * l_;
+  response_.write_band(1.0, A_.block(hi0, 0, np_ * l_, nu));
+  response_.write_band(-1.0, A_.block(lo0, 0, np_ * l_, nu));
+  for (int r = 0; r < np_; ++r) {
+    b_.segment(hi0 + r * l_, l_) = y_max_ - y_free_.segment(r * l_, l_);
+    b_.segment(lo0 + r * l_, l_) = y_free_.segment(r * l_, l_) - y_min_;
+  }
 }
 
 void Spc::plan() {

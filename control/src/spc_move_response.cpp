@@ -90,12 +90,11 @@ void SpcMoveResponse::add_response(const Eigen::Ref<const Eigen::VectorXd>& x, E
     y.segment(j * l_, (np_ - j) * l_).noalias() += full(j + 1 == nc_).topRows((np_ - j) * l_) * x.segment(j * m_, m_);
 }
 
-void SpcMoveResponse::row(int r, int o, Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> out) const {
+void SpcMoveResponse::write_band(double sign, Eigen::Ref<Eigen::MatrixXd> out) const {
   for (int j = 0; j < nc_; ++j) {
-    if (r > j)
-      out.segment(j * m_, m_) = full(j + 1 == nc_).row((r - j - 1) * l_ + o);
-    else
-      out.segment(j * m_, m_).setZero();
+    const Eigen::MatrixXd& x = full(j + 1 == nc_);
+    const int len = (np_ - j) * l_;
+    for (int i = 0; i < m_; ++i) out.col(j * m_ + i).segment(j * l_, len) = sign * x.col(i).head(len);
   }
 }
 

@@ -162,6 +162,39 @@ TEST(SpcClosedLoop, RespectsInputRateAndSoftOutputBounds) {
   EXPECT_NEAR(y_mean(1), r(1), 0.01);  // the other output still tracks
 }
 
+// Every output softly bounded, the references beyond the bounds: the plan keeps every bound at
+// every horizon step up to the slack (the QP's output rows are G's, written by columns).
+TEST(SpcClosedLoop, ThePlanKeepsEveryOutputBoundUpToTheSlack) {
+  Loop loop(loop_plant(0.01), loop_params());
+  const VectorXd rate = VectorXd::Constant(kInputs, 0.05);
+  loop.spc.set_input_limits(loop.u0.array() - 0.6, loop.u0.array() + 0.6, -rate, rate);
+  const VectorXd y_min = loop.y0.array() - 0.45, y_max = loop.y0.array() + 0.45;
+  loop.spc.set_output_limits(y_min, y_max);
+  const int np = loop_params().prediction_horizon;
+  int slack_steps = 0, on_bound_steps = 0;
+  for (int k = 0; k < 400; ++k) {
+    const VectorXd r = loop.y0 + reference(k % 100 < 50 ? 1.0 : -1.0, -0.3);
+    const VectorXd y = loop.measure();
+    loop.apply(loop.spc.step(y, r));
+    const SpcStepReport& report = loop.spc.report();
+    ASSERT_EQ(report.status, SpcStatus::solved) << k;
+    if (report.slack > 1e-9) ++slack_steps;
+    const double allowed = 2.0 * report.slack + 1e-8;  // slack in scaled units, y_scale 2
+    const VectorXd& plan = loop.spc.predicted_outputs();
+    double closest = INFINITY;
+    for (int s = 0; s < np; ++s) {
+      const VectorXd y_s = plan.segment(s * kOutputs, kOutputs);
+      EXPECT_LE((y_s - y_max).maxCoeff(), allowed) << "step " << k << ", horizon " << s;
+      EXPECT_LE((y_min - y_s).maxCoeff(), allowed) << "step " << k << ", horizon " << s;
+      const double to_max = (y_max - y_s).minCoeff(), to_min = (y_s - y_min).minCoeff();
+      closest = std::min(closest, std::min(to_max, to_min));
+    }
+    if (closest < 1e-6) ++on_bound_steps;
+  }
+  EXPECT_GT(on_bound_steps, 100);  // the bounds shaped the plan, not merely allowed it
+  EXPECT_GT(slack_steps, 0);
+}
+
 TEST(SpcClosedLoop, RelaxesInputBoundsThatTheRateCannotReachAfterTheyShrink) {
   Loop loop(loop_plant(0.01), loop_params());
   const VectorXd rate = VectorXd::Constant(kInputs, 0.05);

@@ -74,10 +74,11 @@ TEST(SpcMoveResponse, EqualsTheDensePredictionMatrix) {
     response.add_response(x, y);
     EXPECT_LT(relative_error(y, y0 + G * x), 1e-12);
 
-    MatrixXd rows = MatrixXd::Constant(z.np * z.l, nu, 7.0);  // written through a strided row
-    for (int r = 1; r <= z.np; ++r)
-      for (int o = 0; o < z.l; ++o) response.row(r, o, rows.row((r - 1) * z.l + o));
-    EXPECT_LT(relative_error(rows, G), 1e-12);
+    MatrixXd band = MatrixXd::Zero(z.np * z.l + 3, nu + 2);  // into a block of a larger matrix
+    response.write_band(-1.0, band.block(2, 1, z.np * z.l, nu));
+    EXPECT_LT(relative_error(band.block(2, 1, z.np * z.l, nu), -G), 1e-12);
+    EXPECT_EQ(band.topRows(2).squaredNorm() + band.bottomRows(1).squaredNorm() + band.col(0).squaredNorm() +
+                  band.col(nu + 1).squaredNorm(), 0.0);
 
     const MatrixXd held = dense_prediction_matrix(h, z.m, z.l, z.np, 1);  // one move held throughout
     EXPECT_LT(relative_error(response.step_response(), held), 1e-12);

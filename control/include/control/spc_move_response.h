@@ -33,8 +33,10 @@ class SpcMoveResponse {
   void weighted_gradient(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::VectorXd> g);
   // y += G x (y: N_p·l, x: N_c·m).
   void add_response(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y) const;
-  // Row (r − 1)·l + o of G, r = 1 … N_p (out: N_c·m entries, any stride).
-  void row(int r, int o, Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> out) const;
+  // G, times sign, into the (N_p·l) × (N_c·m) block out, column by column: column j·m + i is
+  // column i of X shifted down by j output blocks. Only that band is written; the entries above
+  // it (row blocks r ≤ j) must be zero already and stay so.
+  void write_band(double sign, Eigen::Ref<Eigen::MatrixXd> out) const;
 
   // Step response S (N_p·l) × m, block n−1 = S_n: the response to an input held from t on.
   const Eigen::MatrixXd& step_response() const { return step_; }
