@@ -144,13 +144,14 @@ aero:
       - {y_m: 18.5, CL_per_rad: -0.027, CD_per_rad: 0.004}
       - {y_m: 20.5, CL_per_rad: -0.027, CD_per_rad: 0.004}
 
-  # synthesised: where the build-up (linear data + stall shape) is still meaningful.
+  # Where the build-up (linear data + stall shape) is still meaningful; outside it derivatives()
+  # reports out_of_envelope. No source gives such bounds: each value is synthesised.
   envelope:
-    alpha_min_deg: -10
-    alpha_max_deg: 30
-    beta_max_deg: 25
-    V_min_mps: 40
-    V_max_mps: 250
+    alpha_min_deg: -10   # synthesised: 15-18 deg below the data's alpha_ref (5.7 / 8.5 deg), room for push-overs and gusts
+    alpha_max_deg: 30    # synthesised: past the synthesised stall (18 / 23 deg), so the post-stall plateau is reachable
+    beta_max_deg: 25     # synthesised: bounds how far the lateral data, linear in beta (§3), are stretched
+    V_min_mps: 40        # synthesised: below the flaps-30 stall speed (52 m/s at SL, CL_max 2.97, FC1/FC2 mass), so a stall can be flown
+    V_max_mps: 250       # synthesised: M 0.73 at SL, far past the data's M 0.2-0.25 (CL_M, Cm_M extrapolate); a numerical guard, not V_MO
 
 engines:
   rated_thrust_N: 202400       # JT9D-7 takeoff 45,500 lbf, TCDS E20EA (§9.1 [S])
@@ -158,11 +159,13 @@ engines:
   epr_idle: 1.0                # synthesised: EPR -> thrust map linear from idle to takeoff EPR
   epr_max: 1.5                 # synthesised: typical JT9D-class takeoff EPR (no public map)
   thrust_inclination_deg: 2.5  # CR-2144 thrust line xi (§2.3 [S])
-  # synthesised within 14 CFR 33.73(b) (15 % -> 95 % rated in <= 5 s, §9.4 [S]): lag 1.0 s
-  # (§9.4 recommends 1-1.5 s) and 20 %/s of rated thrust = 0.105 EPR/s; spooling down 2.4x
-  # faster, as JSBSim's turbine model (§9.4 [H]).
+  # synthesised to meet 14 CFR 33.73(b) (flight idle -> 95 % rated in <= 5 s, §9.4 [S]); no
+  # JT9D transient data is public (§9.4). Lag 1.0 s (§9.4 recommends 1-1.5 s) and 0.12 EPR/s
+  # (22.8 %/s of rated thrust), chosen so that idle (EPR 1.0, 5 %) -> 95 % takes 4.68 s, a
+  # 0.3 s margin (0.105 EPR/s gave 5.15 s). Spooling down 0.25 EPR/s, about 2x faster, as
+  # JSBSim's turbine model spools down 2.4x faster (§9.4 [H]).
   time_constant_s: 1.0
-  epr_rate_up_per_s: 0.105
+  epr_rate_up_per_s: 0.12
   epr_rate_down_per_s: 0.25
   # JSBSim generic MilThrust lapse (§9.3 [H]); clamped outside the table.
   lapse_mach: [0.0, 0.2, 0.4]
@@ -204,10 +207,10 @@ servos:
     min_deg: -25               # -25/+15 deg (FG 747-400, §8.2 [H])
     max_deg: 15
     rate_deg_s: 50             # §8.2 [H]
-    time_constant_s: 0.05
+    time_constant_s: 0.05      # synthesised (as inner: the §12 range 0.05-0.1 s)
     blowdown_onset_qbar_Pa: 14600  # synthesised (as inner)
     float_flow: alpha
-    float_gain: -0.5
+    float_gain: -0.5           # synthesised (as inner: floats trailing edge up at positive alpha)
   left_outer_aileron: *outer_aileron
   spoiler_01: &flight_spoiler
     min_deg: 0
@@ -255,6 +258,8 @@ servos:
     float_gain: 0
   upper_rudder: &rudder
     min_deg: -25               # the paper's runaway stop, Sec. V.C ("minimum deflection -25 deg")
+    # synthesised: symmetric with the paper's -25 deg; §8.2 [H] gives no single value (+-35 deg
+    # FG 747-400, +-20 deg FG 747-200 and JSBSim).
     max_deg: 25
     rate_deg_s: 50             # the paper's runaway rate (Sec. V.C); FG 747-400 50 deg/s (§8.2 [H])
     time_constant_s: 0.05
@@ -265,8 +270,8 @@ servos:
     float_gain: 0.5            # synthesised: trails with the sideslip (wind from the right: TE left)
   lower_rudder: *rudder
   outer_flaps: &flaps
-    min_deg: 0
-    max_deg: 30
+    min_deg: 0                 # retracted; detents 1, 5, 10, 20, 25, 30 (FG 747-400, §8.2 [H])
+    max_deg: 30                # the last detent (§8.2 [H]); CR-2144's landing set FC1 is flaps 30 (§2.3 [S])
     rate_deg_s: 0.42           # 5 deg per 12 s segment (FG 747-400 kinematic times, §8.2 [H])
     time_constant_s: 0.5       # synthesised
     float_flow: none           # flap load relief not modelled

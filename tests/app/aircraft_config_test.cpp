@@ -18,32 +18,20 @@
 #include "aircraft/servos.h"
 #include "aircraft/trim.h"
 #include "app/config_reader.h"
+#include "plant_fixture.h"
 
 namespace b747::aircraft {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kFt = 0.3048;
-
-const AircraftParams& params() {
-  static const AircraftParams p =
-      app::load_config<AircraftParams>(std::string(B747SIM_SOURCE_DIR) + "/config/b747_100_200.yaml");
-  return p;
-}
-
-const Model& model() {
-  static const Model m = build_model(params());
-  return m;
-}
-
-TrimSpec level(double h_m, double V_mps, double flap_deg, bool gear_down) {
-  TrimSpec s;
-  s.h_m = h_m;
-  s.V_tas_mps = V_mps;
-  s.flap_deg = flap_deg;
-  s.gear_down = gear_down;
-  return s;
-}
+using test::coefficients;
+using test::Coefficients;
+using test::kDeg;
+using test::kFt;
+using test::level;
+using test::model;
+using test::paper_condition;
+using test::params;
+using test::rk4;
 
 struct Published {
   double phugoid_wn, phugoid_zeta, sp_wn, sp_zeta, spiral_inv_T, roll_inv_T, dr_wn, dr_zeta;
@@ -168,34 +156,6 @@ TEST(AircraftConfig, BodyAxisLateralDerivativesMatchTableIX8) {
   for (const Row& r : rows) EXPECT_NEAR(r.model, r.table, 0.02 * std::fabs(r.table)) << r.what;
 }
 
-// Classic RK4 with the commands and gust held, as the app holds them over a tick.
-State rk4(const Model& m, const Data& d, State x, const Commands& u, double t0, double t1, double dt) {
-  const auto f = [&](double t, const State& s) {
-    State k{};
-    EXPECT_EQ(derivatives(m, d, t, s.data(), u, Gust{}, k.data()), Status::ok);
-    return k;
-  };
-  const auto axpy = [](const State& a, double h, const State& k) {
-    State r;
-    for (std::size_t i = 0; i < kNumStates; ++i) r[i] = a[i] + h * k[i];
-    return r;
-  };
-  const long steps = std::lround((t1 - t0) / dt);
-  for (long n = 0; n < steps; ++n) {
-    const double t = t0 + static_cast<double>(n) * dt;
-    const State k1 = f(t, x), k2 = f(t + dt / 2, axpy(x, dt / 2, k1));
-    const State k3 = f(t + dt / 2, axpy(x, dt / 2, k2)), k4 = f(t + dt, axpy(x, dt, k3));
-    for (std::size_t i = 0; i < kNumStates; ++i) x[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-  }
-  return x;
-}
-
-TrimSpec paper_condition() {
-  TrimSpec s = level(980.0, 92.6, 20.0, false);
-  s.heading_deg = 180.0;
-  return s;
-}
-
 // The paper's initial condition (Sec. V): 980 m, 92.6 m/s, heading 180 deg; flaps 20 / gear up
 // and the FC1/FC2 mass (docs/aircraft-model.md explains the choice).
 TEST(AircraftConfig, TrimAtPaperCondition) {
@@ -256,6 +216,34 @@ TEST(AircraftConfig, TrimSteadyTurnAndClimb) {
   EXPECT_NEAR(observe(model(), d, x10.data()).h_m, 980.0 + 10.0 * 92.6 * std::sin(3.0 * kDeg), 1.0);
 }
 
+// The paper's descent (Sec. V) flown as a steady -3 deg glide path at its trim speed.
+TEST(AircraftConfig, TrimSteadyDescent) {
+  const Data d = make_data(model());
+  TrimSpec descent = paper_condition();
+  descent.flight_path_deg = -3.0;
+  const TrimResult t = trim(model(), d, descent);
+  EXPECT_LT(t.residual_norm, 1e-8);
+  std::printf("descent trim: alpha %.3f deg, theta %.3f deg, stab %.3f deg, EPR %.4f, iterations %d\n",
+              t.alpha_rad / kDeg, t.theta_rad / kDeg, t.u[Control::stabilizer] / kDeg, t.epr, t.iterations);
+  EXPECT_NEAR(t.theta_rad - t.alpha_rad, -3.0 * kDeg, 1e-6);
+  const TrimResult level_trim = trim(model(), d, paper_condition());
+  EXPECT_LT(t.epr, level_trim.epr);  // gravity pulls along the path: less thrust
+  EXPECT_GT(t.epr, model().epr_idle);
+  // ||x-dot|| over every state but the position and the quaternion (whose rates follow the
+  // heading and the flight path) is below the trim tolerance.
+  State xdot{};
+  ASSERT_EQ(derivatives(model(), d, 0.0, t.x.data(), t.u, Gust{}, xdot.data()), Status::ok);
+  double sq = 0;
+  for (std::size_t i = kU; i < kNumStates; ++i)
+    if (i < kQuatW || i > kQuatZ) sq += xdot[i] * xdot[i];
+  EXPECT_LT(std::sqrt(sq), 1e-8);
+  EXPECT_NEAR(-xdot[kZDown], -92.6 * std::sin(3.0 * kDeg), 1e-8);
+  EXPECT_NEAR(xdot[kXNorth], -92.6 * std::cos(3.0 * kDeg), 1e-8);  // heading 180 deg: south
+  // The air thickens by ~0.5 % over the 48 m descended: the path bends slowly off the line.
+  const State x10 = rk4(model(), d, t.x, t.u, 0.0, 10.0, 0.01);
+  EXPECT_NEAR(observe(model(), d, x10.data()).h_m, 980.0 - 10.0 * 92.6 * std::sin(3.0 * kDeg), 1.0);
+}
+
 TEST(AircraftConfig, TrimFailsClearlyBeyondTheEnvelope) {
   const Data d = make_data(model());
   TrimSpec slow = paper_condition();
@@ -272,31 +260,6 @@ TEST(AircraftConfig, EnginesLieOnTheCr2144ThrustLine) {
   }
   EXPECT_NEAR(model().engines[0].position_b_m.y(), -69.4 * kFt, 0.01);
   EXPECT_NEAR(model().engines[2].position_b_m.y(), 39.6 * kFt, 0.01);
-}
-
-struct Coefficients {
-  double CL = 0, CD = 0, CY = 0, Cl = 0, Cm = 0, Cn = 0;
-};
-
-Coefficients coefficients(const Model& m, const Data& d, const State& x) {
-  const FlightState fs = observe(m, d, x.data());
-  AirData air;
-  air.V_mps = fs.V_tas_mps;
-  air.alpha_rad = fs.alpha_rad;
-  air.beta_rad = fs.beta_rad;
-  air.mach = fs.mach;
-  air.qbar_Pa = fs.qbar_Pa;
-  air.rates_b_radps = Eigen::Vector3d(fs.p_radps, fs.q_radps, fs.r_radps);
-  const AeroLoads l = aerodynamic_loads(m, d, air, x.data());
-  const double qS = fs.qbar_Pa * m.wing_area_m2, ca = std::cos(fs.alpha_rad), sa = std::sin(fs.alpha_rad);
-  Coefficients c;
-  c.CL = l.force_b_N.dot(Eigen::Vector3d(sa, 0, -ca)) / qS;
-  c.CD = l.force_b_N.dot(Eigen::Vector3d(-ca, 0, -sa)) / qS;
-  c.CY = l.force_b_N.y() / qS;
-  c.Cl = l.moment_b_Nm.x() / (qS * m.span_m);
-  c.Cm = l.moment_b_Nm.y() / (qS * m.mac_m);
-  c.Cn = l.moment_b_Nm.z() / (qS * m.span_m);
-  return c;
 }
 
 // Coefficient change per radian of one servo position at the paper's trim.
@@ -416,23 +379,33 @@ TEST(AircraftConfig, DifferentialThrustYawsAndRolls) {
   EXPECT_NEAR(dM.x(), -21.15 * std::sin(2.5 * kDeg) * dT, 1.0);  // its upward component: left roll
 }
 
-// 14 CFR 33.73(b): 15 % to 95 % of rated thrust in no more than 5 s (b747-data.md §9.4 [S]).
+// 14 CFR 33.73(b): from flight idle to 95 % of rated takeoff thrust in no more than 5 s
+// (b747-data.md §9.4 [S]). Flight idle is the configured idle EPR (idle_thrust_fraction of
+// rated). The servo law integrated here is checked against its closed form: rate-limited until
+// the lag asks for less than the rate, then exponential with the lag's time constant.
 TEST(AircraftConfig, EngineSpoolUpMeets14Cfr3373) {
   const Data d = make_data(model());
   const Model& m = model();
+  const EngineParams& e = params().engines;
   const auto epr_for = [&](double fraction) {
-    return m.epr_idle + (fraction - m.idle_thrust_fraction) / (1 - m.idle_thrust_fraction) * (m.epr_max - m.epr_idle);
+    return e.epr_idle + (fraction - e.idle_thrust_fraction) / (1 - e.idle_thrust_fraction) * (e.epr_max - e.epr_idle);
   };
+  const double epr_95 = epr_for(0.95);
+  EXPECT_NEAR(engine_thrust_N(m, epr_95, 0.0, 0.0), 0.95 * e.rated_thrust_N, 1e-6);
+  EXPECT_NEAR(engine_thrust_N(m, e.epr_idle, 0.0, 0.0), e.idle_thrust_fraction * e.rated_thrust_N, 1e-6);
   State x{};
-  x[servo_state(Control::engine_1)] = epr_for(0.15);
+  x[servo_state(Control::engine_1)] = e.epr_idle;
   const double dt = 1e-4;
   double t = 0;
-  while (x[servo_state(Control::engine_1)] < epr_for(0.95) && t < 10) {
-    x[servo_state(Control::engine_1)] += dt * servo_rate(m, d, Control::engine_1, t, x.data(), m.epr_max, ServoAir{});
+  while (x[servo_state(Control::engine_1)] < epr_95 && t < 10) {
+    x[servo_state(Control::engine_1)] += dt * servo_rate(m, d, Control::engine_1, t, x.data(), e.epr_max, ServoAir{});
     t += dt;
   }
-  std::printf("15 %% -> 95 %% rated thrust in %.2f s\n", t);
-  EXPECT_LE(t, 5.0);
+  const double r = e.epr_rate_up_per_s, tau = e.time_constant_s;
+  const double closed_form = (e.epr_max - e.epr_idle - r * tau) / r + tau * std::log(r * tau / (e.epr_max - epr_95));
+  std::printf("flight idle -> 95 %% rated thrust in %.3f s (closed form %.3f s)\n", t, closed_form);
+  EXPECT_NEAR(t, closed_form, 2e-3);
+  EXPECT_LE(t, 4.8);  // within 5 s with a margin
   EXPECT_GE(t, 3.0);  // a JT9D does not jump: the lag and rate limit act
 }
 
