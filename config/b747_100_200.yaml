@@ -147,7 +147,7 @@ aero:
   # Where the build-up (linear data + stall shape) is still meaningful; outside it derivatives()
   # reports out_of_envelope. No source gives such bounds: each value is synthesised.
   envelope:
-    alpha_min_deg: -10   # synthesised: 15-18 deg below the data's alpha_ref (5.7 / 8.5 deg), room for push-overs and gusts
+    alpha_min_deg: -10   # synthesised: 15.7 / 18.5 deg below the data's alpha_ref (5.7 / 8.5 deg), room for push-overs and gusts
     alpha_max_deg: 30    # synthesised: past the synthesised stall (18 / 23 deg), so the post-stall plateau is reachable
     beta_max_deg: 25     # synthesised: bounds how far the lateral data, linear in beta (§3), are stretched
     V_min_mps: 40        # synthesised: below the flaps-30 stall speed (52 m/s at SL, CL_max 2.97, FC1/FC2 mass), so a stall can be flown
@@ -162,8 +162,8 @@ engines:
   # synthesised to meet 14 CFR 33.73(b) (flight idle -> 95 % rated in <= 5 s, §9.4 [S]); no
   # JT9D transient data is public (§9.4). Lag 1.0 s (§9.4 recommends 1-1.5 s) and 0.12 EPR/s
   # (22.8 %/s of rated thrust), chosen so that idle (EPR 1.0, 5 %) -> 95 % takes 4.68 s, a
-  # 0.3 s margin (0.105 EPR/s gave 5.15 s). Spooling down 0.25 EPR/s, about 2x faster, as
-  # JSBSim's turbine model spools down 2.4x faster (§9.4 [H]).
+  # 0.3 s margin (0.105 EPR/s gave 5.15 s). Spooling down 0.25 EPR/s, 2.1x the spool-up rate
+  # (synthesised after JSBSim's turbine model, whose N1 spools down 2.4x faster, §9.4 [H]).
   time_constant_s: 1.0
   epr_rate_up_per_s: 0.12
   epr_rate_down_per_s: 0.25
