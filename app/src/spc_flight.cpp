@@ -1,6 +1,8 @@
 #include "app/spc_flight.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <numbers>
@@ -126,12 +128,28 @@ struct SpcFlight::Channels {
     dead_inputs = g.add_int("spc/dead_inputs", "1", "bit k set: input k of the flying set is held as dead");
     dead_evidence = g.add("spc/dead_evidence_max", "1", "largest dead-input evidence among inputs still acting");
     g.set_attribute(input_set, "labels", {"nominal", "elevator_lock", "unanticipated"});
+    relaxed_limits = g.add_int("spc/relaxed_limits", "1",
+                               "steps whose input bounds were widened to the rate-reachable set, counted since the "
+                               "flying mode started (restarts at 0 on a reconfiguration)");
+    for (std::size_t k = 0; k < kMaxLoggedInputs; ++k) {
+      const std::string index = std::to_string(k);
+      input_effect[k] = g.add("spc/input_effect_" + index, "1",
+                              "input " + index + " of the flying set: norm of its Markov column over the horizon "
+                              "(scaled); NaN when the set has fewer inputs");
+      limit_fraction[k] = g.add("spc/limit_fraction_" + index, "1",
+                                "input " + index + " of the flying set: exponentially weighted fraction of steps "
+                                "on a u bound; NaN when the set has fewer inputs");
+    }
   }
+
+  // The largest Table 1 input set (unanticipated) has 7 inputs.
+  static constexpr std::size_t kMaxLoggedInputs = 7;
 
   LogGroup& g;
   Channel h_ref, psi_ref, phi_ref, theta_ref, V_ref, beta_ref;
-  IntChannel status, qp_status, qp_iterations, rejected, input_set, learning, dead_inputs;
+  IntChannel status, qp_status, qp_iterations, rejected, input_set, learning, dead_inputs, relaxed_limits;
   Channel innovation, growth, min_r11, cond_r11, slack, dead_evidence;
+  std::array<Channel, kMaxLoggedInputs> input_effect, limit_fraction;
 };
 
 // The last p samples of (commands applied after y_k, y_k), for a bumpless switch: the new
@@ -260,6 +278,12 @@ void SpcFlight::step(double t_s, const aircraft::Outputs& measured, const Setpoi
   }
   ch.g.set(ch.dead_inputs, dead_bits);
   ch.g.set(ch.dead_evidence, evidence);
+  ch.g.set(ch.relaxed_limits, static_cast<std::int32_t>(std::min<long>(health.relaxed_limits, INT32_MAX)));
+  const auto inputs = std::min(static_cast<std::size_t>(health.input_effect.size()), Channels::kMaxLoggedInputs);
+  for (std::size_t k = 0; k < inputs; ++k) {
+    ch.g.set(ch.input_effect[k], health.input_effect(static_cast<Eigen::Index>(k)));
+    ch.g.set(ch.limit_fraction[k], health.limit_fraction(static_cast<Eigen::Index>(k)));
+  }
 }
 
 }  // namespace b747::app

@@ -55,6 +55,32 @@ TEST(QpKkt, RandomProductionSizeProblemsSatisfyKkt) {
   EXPECT_GT(active_total, 5 * kProblems);
 }
 
+// The sizes the app flies at N_p = 50 with soft bounds on all 7 outputs: n = N_c·m + 1 and
+// 4·N_c·m + 1 + 2·N_p·7 rows, for m = 4 (n = 21, 781 rows) and m = 7 (n = 36, 841 rows).
+TEST(QpKkt, RandomProblemsOfTheFlownSizeSatisfyKkt) {
+  Random random(20261212);
+  KktResiduals worst;
+  int active_total = 0;
+  constexpr int kProblems = 1000, kControlHorizon = 5, kPredictionHorizon = 50, kOutputs = 7;
+  for (int k = 0; k < kProblems; ++k) {
+    const int inputs = k % 2 == 0 ? 4 : 7;
+    const int n = kControlHorizon * inputs + 1;
+    const int m = 4 * kControlHorizon * inputs + 1 + 2 * kPredictionHorizon * kOutputs;
+    const double delta = k % 3 == 0 ? 1e-4 : (k % 3 == 1 ? 1e-2 : 1.0);
+    const auto vertex = k % 4 < 2 ? qp_test::Vertex::generic : qp_test::Vertex::degenerate;
+    const qp_test::Qp qp = qp_test::random_feasible_qp(random, n, m, delta, vertex);
+    DenseQp solver(n, m);
+    const QpStatus status = solver.solve(qp.H, qp.g, qp.A, qp.b);
+    ASSERT_EQ(status, QpStatus::solved) << "problem " << k << ": " << to_string(status);
+    const KktResiduals residuals = kkt_residuals(qp, solver.solution(), solver.multipliers());
+    ASSERT_LE(residuals.max(), kKktTol) << "problem " << k << " (n = " << n << ", " << m << " rows)";
+    expect_kkt(qp, solver, worst);
+    active_total += solver.active_set_size();
+  }
+  report("random n=21/781 rows, n=36/841 rows", worst);
+  EXPECT_GT(active_total, 5 * kProblems);
+}
+
 // The SPC-shaped sequence (hard u and Δu bounds, soft output bounds with a slack), closed loop:
 // KKT on every solve, and the warm-started solver agrees with a cold one at fewer iterations.
 TEST(QpKkt, MpcSequenceWarmStartMatchesColdStart) {

@@ -7,8 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Jacobi>
 #include <Eigen/QR>
 #include <cmath>
+#include <cstdio>
 
 #include "spc_test_plants.h"
 
@@ -117,6 +119,52 @@ void expect_recursive_equals_batch(double prior_floor, double ridge) {
 TEST(SpcPredictor, RecursiveUpdateEqualsBatchFactorOfWeightedData) { expect_recursive_equals_batch(0.0, 0.0); }
 
 TEST(SpcPredictor, FloorsFoldExactlyTheDocumentedColumns) { expect_recursive_equals_batch(0.1, 1e-3); }
+
+// Eq. 17 done the textbook way with Eigen's JacobiRotation: rows of Rᵀ are the columns of R, so
+// appending the column x is appending a row, and makeGivens on (R_ii, x_i) followed by
+// applyOnTheLeft zeroes x_i. The library hand-rolls the same rotations (docs/spc.md §2).
+void eigen_givens_absorb(MatrixXd& Rt, const VectorXd& x, double scale) {
+  const auto n = Rt.rows();
+  MatrixXd work(n + 1, n);
+  work.topRows(n) = scale * Rt;
+  work.row(n) = x.transpose();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Eigen::JacobiRotation<double> G;
+    G.makeGivens(work(i, i), work(n, i));
+    work.applyOnTheLeft(i, n, G.adjoint());
+  }
+  Rt = work.topRows(n);
+}
+
+TEST(SpcPredictor, HandRolledRotationsEqualEigenJacobiRotation) {
+  Normal normal(17);
+  const int m = 2, l = 3, p = 5, j = 200, updates = 400;
+  InnovationPlant plant = test::stable_plant(4, m, l, 0.9, 0.8, normal);
+  plant.noise_std = 0.2;
+  const Record rec = simulate_open_loop(plant, j + p + updates, 1.0, normal);
+  for (const double prior_floor : {0.0, 0.1}) {
+    SpcParams params = predictor_params(p, 10, 0.99);
+    params.prior_floor = prior_floor;
+    SpcPredictor predictor(m, l, params);
+    predictor.initialise(rec.u.leftCols(j + p), rec.y.leftCols(j + p));
+    const MatrixXd R0 = predictor.factor();
+    const int n = predictor.factor_size();
+    MatrixXd Rt = R0.transpose();
+    for (int k = 0; k < updates; ++k) {
+      const int t = j + p + k;
+      const VectorXd w = past_window(rec, t, p);
+      predictor.absorb(w, rec.y.col(t));
+      VectorXd phi(n);
+      phi << w, rec.y.col(t);
+      eigen_givens_absorb(Rt, phi, std::sqrt(params.forgetting));
+      if (prior_floor > 0.0)  // the cyclic prior fold of §1.4
+        eigen_givens_absorb(Rt, std::sqrt(prior_floor * (1 - params.forgetting) * n) * R0.col(k % n), 1.0);
+    }
+    const MatrixXd R_eigen = sign_normalised(Rt.transpose());
+    EXPECT_LT(relative_error(predictor.factor(), R_eigen), 1e-12) << "prior floor " << prior_floor;
+    EXPECT_EQ(MatrixXd(R_eigen.triangularView<Eigen::StrictlyUpper>()).norm(), 0.0);
+  }
+}
 
 TEST(SpcPredictor, XiIsTheLeastSquaresSolution) {
   Normal normal(5);
@@ -254,7 +302,11 @@ TEST(SpcPredictor, MarkovErrorFallsWithTheNumberOfColumns) {
     SpcPredictor predictor(m, l, predictor_params(p, np, 1.0));
     predictor.initialise(rec.u.leftCols(j + p), rec.y.leftCols(j + p));
     const double error = relative_error(predictor.markov(), h_true);
-    EXPECT_LT(error, 0.6 * previous) << "j = " << j;
+    std::printf("Markov error at j = %d: %.4g", j, error);
+    if (std::isfinite(previous)) std::printf(" (%.3f × that at j/8)", error / previous);
+    std::printf("\n");
+    // Theory: the error falls like 1/√j, a ratio of 1/√8 ≈ 0.35 per step; the seeds give 0.33.
+    EXPECT_LT(error, 0.45 * previous) << "j = " << j;
     previous = error;
   }
   EXPECT_LT(previous, 0.03);

@@ -1,0 +1,133 @@
+// SpcParams as the app reads it: config/spc_default.yaml through the strict reader
+// (app/config_reader.h) and SpcFlightParams' visitors, and copies of that file with one bad
+// setting each, which must be rejected with the file, line, column and key of the mistake.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/config_reader.h"
+#include "app/spc_flight.h"
+#include "config_errors.h"
+
+namespace b747::app {
+namespace {
+
+const std::string kDefaultPath = std::string(B747SIM_SOURCE_DIR) + "/config/spc_default.yaml";
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// 1-based line and column of text offset `at`.
+struct Position {
+  int line = 1, column = 1;
+};
+Position position_of(const std::string& text, std::size_t at) {
+  Position p;
+  for (std::size_t i = 0; i < at; ++i) {
+    if (text[i] == '\n') {
+      ++p.line;
+      p.column = 1;
+    } else {
+      ++p.column;
+    }
+  }
+  return p;
+}
+
+class SpcParamsConfig : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    text_ = read_text(kDefaultPath);
+    ASSERT_FALSE(text_.empty()) << kDefaultPath;
+    path_ = (std::filesystem::temp_directory_path() /
+             ("b747sim_spc_params_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml"))
+                .string();
+  }
+  void TearDown() override { std::filesystem::remove(path_); }
+
+  // Writes the default file with its first `from` (which must occur) replaced by `to`, loads it
+  // and returns the errors. `marker` is a substring of `to`; the position of its first
+  // character in the written file is where the error must point.
+  std::vector<std::string> errors_with(const std::string& from, const std::string& to, const std::string& marker,
+                                       Position& where) {
+    const std::size_t at = text_.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at == std::string::npos) return {};
+    std::string edited = text_;
+    edited.replace(at, from.size(), to);
+    where = position_of(edited, at + to.find(marker));
+    std::ofstream(path_) << edited;
+    return test::config_errors([&] { load_config<SpcFlightParams>(path_); }, "accepted: " + to);
+  }
+
+  std::string located(const Position& p, const std::string& rest) const {
+    return path_ + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) + ": " + rest;
+  }
+
+  std::string text_;
+  std::string path_;
+};
+
+TEST_F(SpcParamsConfig, DefaultFileDecodesToItsValues) {
+  const SpcFlightParams params = load_config<SpcFlightParams>(kDefaultPath);
+  const control::SpcParams& nominal = params.nominal.spc;
+  EXPECT_EQ(nominal.past_horizon, 20);
+  EXPECT_EQ(nominal.prediction_horizon, 50);
+  EXPECT_EQ(nominal.control_horizon, 5);
+  EXPECT_EQ(nominal.forgetting, 0.999);
+  EXPECT_EQ(nominal.prior_floor, 0.1);
+  EXPECT_TRUE(nominal.growth_guard);
+  EXPECT_EQ(nominal.learning_gate_innovation, 100.0);
+  EXPECT_EQ(nominal.learning_gate_hold, 10);
+  EXPECT_EQ(nominal.output_weight, (std::vector<double>{1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0}));
+  EXPECT_EQ(nominal.input_rate_weight, (std::vector<double>{1.0e4, 3.0e3, 1.0e4, 1.0e3}));
+  EXPECT_EQ(params.nominal.excitation_amplitude, (std::vector<double>{0.035, 0.017, 0.035, 0.1}));
+
+  const control::SpcParams& unanticipated = params.unanticipated.spc;
+  EXPECT_EQ(unanticipated.prediction_horizon, 80);
+  EXPECT_EQ(unanticipated.dead_input_window, 15);
+  EXPECT_EQ(unanticipated.dead_input_evidence, 3000.0);
+  EXPECT_EQ(unanticipated.dead_input_share, 0.5);
+  EXPECT_EQ(unanticipated.learning_delay, 15);
+  EXPECT_EQ(unanticipated.input_weight, (std::vector<double>{1.0, 1.0, 1.0, 1.0e4, 1.0, 1.0, 1.0}));
+  EXPECT_EQ(params.identification_s, 100.0);
+}
+
+TEST_F(SpcParamsConfig, ForgettingAboveOneIsRejected) {
+  Position where;
+  const auto errors = errors_with("    forgetting: 0.999", "    forgetting: 1.5", "1.5", where);
+  EXPECT_EQ(errors, std::vector<std::string>{located(where, "nominal.spc.forgetting: must be in [0.5, 1], got 1.5")});
+}
+
+TEST_F(SpcParamsConfig, NegativePriorFloorIsRejected) {
+  Position where;
+  const auto errors = errors_with("    prior_floor: 0.1", "    prior_floor: -0.1", "-0.1", where);
+  EXPECT_EQ(errors, std::vector<std::string>{located(where, "nominal.spc.prior_floor: must be in [0, 10], got -0.1")});
+}
+
+TEST_F(SpcParamsConfig, UnknownKeyIsRejected) {
+  Position where;
+  const auto errors = errors_with("    prior_floor: 0.1\n", "    prior_floor: 0.1\n    prior_flor: 0.2\n", "prior_flor:",
+                                  where);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].rfind(located(where, "nominal.spc.prior_flor: unknown key"), 0), 0u) << errors[0];
+}
+
+TEST_F(SpcParamsConfig, ControlHorizonBeyondPredictionHorizonIsRejected) {
+  Position where;
+  const auto errors = errors_with("    control_horizon: 5", "    control_horizon: 60", "control_horizon", where);
+  EXPECT_EQ(errors,
+            std::vector<std::string>{located(where, "nominal.spc.control_horizon: must not exceed prediction_horizon")});
+}
+
+}  // namespace
+}  // namespace b747::app
