@@ -132,6 +132,7 @@ void eigen_givens_absorb(MatrixXd& Rt, const VectorXd& x, double scale) {
     Eigen::JacobiRotation<double> G;
     G.makeGivens(work(i, i), work(n, i));
     work.applyOnTheLeft(i, n, G.adjoint());
+    work(n, i) = 0.0;  // round-off otherwise, which the later rotations would mix into R's upper part
   }
   Rt = work.topRows(n);
 }
