@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <utility>
 
 #include "control/qp.h"
 #include "qp_test_problems.h"
@@ -29,43 +30,16 @@ void report(const char* what, const KktResiduals& worst) {
               what, worst.stationarity, worst.primal, worst.dual, worst.complementarity);
 }
 
-// 10⁴ random feasible problems, n ∈ {20, 35} and 100–450 rows, H condition up to about 10⁴,
-// half of them with a degenerate optimal vertex.
-TEST(QpKkt, RandomProductionSizeProblemsSatisfyKkt) {
-  Random random(20260412);
+// Random feasible problems of the sizes size(k) = (n, rows) gives, H condition up to about 10⁴,
+// half of them with a degenerate optimal vertex: every one solved within the KKT tolerance, and
+// the set must exercise the active set, not just the unconstrained minimiser.
+template <class Size>
+void expect_random_problems_satisfy_kkt(unsigned seed, int problems, Size size, const char* what) {
+  Random random(seed);
   KktResiduals worst;
   int active_total = 0;
-  constexpr int kProblems = 10000;
-  for (int k = 0; k < kProblems; ++k) {
-    const int n = k % 2 == 0 ? 20 : 35;
-    const int m = random.integer(100, 450);
-    const double delta = k % 3 == 0 ? 1e-4 : (k % 3 == 1 ? 1e-2 : 1.0);
-    const auto vertex = k % 4 < 2 ? qp_test::Vertex::generic : qp_test::Vertex::degenerate;
-    const qp_test::Qp qp = qp_test::random_feasible_qp(random, n, m, delta, vertex);
-    DenseQp solver(n, m);
-    const QpStatus status = solver.solve(qp.H, qp.g, qp.A, qp.b);
-    ASSERT_EQ(status, QpStatus::solved) << "problem " << k << ": " << to_string(status);
-    const KktResiduals residuals = kkt_residuals(qp, solver.solution(), solver.multipliers());
-    ASSERT_LE(residuals.max(), kKktTol) << "problem " << k;
-    expect_kkt(qp, solver, worst);
-    active_total += solver.active_set_size();
-  }
-  report("random n=20/35", worst);
-  // The generator must exercise the active set, not just the unconstrained minimiser.
-  EXPECT_GT(active_total, 5 * kProblems);
-}
-
-// The sizes the app flies at N_p = 50 with soft bounds on all 7 outputs: n = N_c·m + 1 and
-// 4·N_c·m + 1 + 2·N_p·7 rows, for m = 4 (n = 21, 781 rows) and m = 7 (n = 36, 841 rows).
-TEST(QpKkt, RandomProblemsOfTheFlownSizeSatisfyKkt) {
-  Random random(20261212);
-  KktResiduals worst;
-  int active_total = 0;
-  constexpr int kProblems = 1000, kControlHorizon = 5, kPredictionHorizon = 50, kOutputs = 7;
-  for (int k = 0; k < kProblems; ++k) {
-    const int inputs = k % 2 == 0 ? 4 : 7;
-    const int n = kControlHorizon * inputs + 1;
-    const int m = 4 * kControlHorizon * inputs + 1 + 2 * kPredictionHorizon * kOutputs;
+  for (int k = 0; k < problems; ++k) {
+    const auto [n, m] = size(k, random);
     const double delta = k % 3 == 0 ? 1e-4 : (k % 3 == 1 ? 1e-2 : 1.0);
     const auto vertex = k % 4 < 2 ? qp_test::Vertex::generic : qp_test::Vertex::degenerate;
     const qp_test::Qp qp = qp_test::random_feasible_qp(random, n, m, delta, vertex);
@@ -77,8 +51,30 @@ TEST(QpKkt, RandomProblemsOfTheFlownSizeSatisfyKkt) {
     expect_kkt(qp, solver, worst);
     active_total += solver.active_set_size();
   }
-  report("random n=21/781 rows, n=36/841 rows", worst);
-  EXPECT_GT(active_total, 5 * kProblems);
+  report(what, worst);
+  EXPECT_GT(active_total, 5 * problems);
+}
+
+// 10⁴ problems, n ∈ {20, 35} and 100–450 rows.
+TEST(QpKkt, RandomProductionSizeProblemsSatisfyKkt) {
+  expect_random_problems_satisfy_kkt(
+      20260412, 10000,
+      [](int k, Random& random) { return std::pair{k % 2 == 0 ? 20 : 35, random.integer(100, 450)}; },
+      "random n=20/35");
+}
+
+// The sizes the app flies at N_p = 50 with soft bounds on all 7 outputs: n = N_c·m + 1 and
+// 4·N_c·m + 1 + 2·N_p·7 rows, for m = 4 (n = 21, 781 rows) and m = 7 (n = 36, 841 rows).
+TEST(QpKkt, RandomProblemsOfTheFlownSizeSatisfyKkt) {
+  constexpr int kControlHorizon = 5, kPredictionHorizon = 50, kOutputs = 7;
+  expect_random_problems_satisfy_kkt(
+      20261212, 1000,
+      [](int k, Random&) {
+        const int inputs = k % 2 == 0 ? 4 : 7;
+        return std::pair{kControlHorizon * inputs + 1,
+                         4 * kControlHorizon * inputs + 1 + 2 * kPredictionHorizon * kOutputs};
+      },
+      "random n=21/781 rows, n=36/841 rows");
 }
 
 // The SPC-shaped sequence (hard u and Δu bounds, soft output bounds with a slack), closed loop:
