@@ -2,10 +2,13 @@
 // at 10 Hz on an LTI plant with a weakly visible input (like thrust → airspeed) and noise on the
 // outputs, over 8 seeds. The recommended settings must keep the Markov-parameter error bounded
 // and every run inside a two-sided envelope; the paper's literal settings are run too and their
-// outcome is recorded (docs/spc.md reports both), not asserted away.
+// outcome is recorded (docs/spc.md reports both), not asserted away. The prototype's guard
+// findings (spc-prototype-findings.md §0, §5) are re-run here: the recommended settings without
+// the prior floor, a ridge toward zero in its place, and a gain sign flip mid-hold with the floor.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -68,25 +71,40 @@ SpcParams paper_params() {  // Sec. V: p = f = N_p = 20, N_c = 5, λ = 0.995, no
   return params;
 }
 
+// An abrupt plant change mid-hold: B(input, input) → −B(input, input) at sample `at`.
+struct GainFlip {
+  int input = -1;  // −1: no change
+  int at = 0;
+};
+
+// The flipped column has re-adapted once its relative Markov error stays below this (it is 2 right
+// after the flip, 0.66 is the worst the recommended settings reach in a fault-free hold).
+constexpr double kReadaptThreshold = 0.5;
+
 struct RunResult {
   bool left_envelope = false;
   double first_exit_s = 0.0;
   double max_markov_error = 0.0;  // relative, weak-input column, sampled every 100 s
   double final_markov_error = 0.0;
+  double error_before_flip = 0.0;  // flipped column, against the pre-flip truth
+  int readapt_samples = -1;        // flip to the last sample above kReadaptThreshold (+1)
+  bool readapted = false;          // below the threshold at the end of the hold
 };
 
-double weak_column_error(const Spc& spc, const MatrixXd& h_true) {
+double column_error(const Spc& spc, const MatrixXd& h_true, int input) {
   const auto& h = spc.predictor().markov();
   const Eigen::Index rows = std::min(h.rows(), h_true.rows());
-  return (h.col(1).head(rows) - h_true.col(1).head(rows)).norm() / h_true.col(1).head(rows).norm();
+  return (h.col(input).head(rows) - h_true.col(input).head(rows)).norm() / h_true.col(input).head(rows).norm();
 }
 
-RunResult hold(const SpcParams& params, std::uint64_t seed) {
+double weak_column_error(const Spc& spc, const MatrixXd& h_true) { return column_error(spc, h_true, 1); }
+
+RunResult hold(const SpcParams& params, std::uint64_t seed, GainFlip flip = {}) {
   test::InnovationPlant plant = weak_input_plant();
   test::Normal normal(seed);
   const SpcOperatingPoint op{{0.0, 0.0}, {1.0, 1.0}, {0.0, 0.0}, {1.0, 1.0}};
   Spc spc(2, 2, params, op);
-  const MatrixXd h_true = plant.markov(params.prediction_horizon);
+  MatrixXd h_true = plant.markov(params.prediction_horizon);
   // 100 s of open-loop PRBS identification data (j = 1000 columns, as in the paper).
   const int j = 1000 + params.past_horizon;
   test::BinaryNoise prbs(2, 1.0, 10, seed + 1);
@@ -103,7 +121,13 @@ RunResult hold(const SpcParams& params, std::uint64_t seed) {
   spc.set_input_limits(-limit, limit, -rate, rate);
   const VectorXd r = VectorXd::Zero(2);
   RunResult result;
+  int last_above = -1;
   for (int k = 0; k < kHoldSamples; ++k) {
+    if (flip.input >= 0 && k == flip.at) {
+      result.error_before_flip = column_error(spc, h_true, flip.input);
+      plant.B(flip.input, flip.input) = -plant.B(flip.input, flip.input);
+      h_true = plant.markov(params.prediction_horizon);
+    }
     const VectorXd e = plant.noise_std * normal.vector(2);
     const VectorXd y = plant.output(e);
     if (!(y.cwiseAbs().maxCoeff() <= kEnvelope) && !result.left_envelope) {
@@ -112,47 +136,111 @@ RunResult hold(const SpcParams& params, std::uint64_t seed) {
     }
     plant.advance(spc.step(y, r), e);
     if ((k + 1) % 1000 == 0) result.max_markov_error = std::max(result.max_markov_error, weak_column_error(spc, h_true));
+    if (flip.input >= 0 && k >= flip.at && !(column_error(spc, h_true, flip.input) < kReadaptThreshold)) last_above = k;
   }
   result.final_markov_error = weak_column_error(spc, h_true);
+  if (flip.input >= 0) {
+    result.readapt_samples = last_above - flip.at + 1;
+    result.readapted = last_above < kHoldSamples - 1;
+  }
   return result;
 }
 
-std::string summary(const RunResult (&runs)[kSeeds]) {
-  int exits = 0;
+using Runs = std::array<RunResult, kSeeds>;
+
+Runs hold_every_seed(const SpcParams& params) {
+  Runs runs;
+  for (int s = 0; s < kSeeds; ++s) runs[static_cast<std::size_t>(s)] = hold(params, 1000u + static_cast<unsigned>(s));
+  return runs;
+}
+
+// Shared by the tests that compare a guard variant with the recommended settings.
+const Runs& recommended_runs() {
+  static const Runs runs = hold_every_seed(recommended_params());
+  return runs;
+}
+
+double worst_error(const Runs& runs) {
   double worst = 0.0;
-  std::ostringstream times;
-  for (const auto& run : runs) {
-    exits += run.left_envelope ? 1 : 0;
-    worst = std::max(worst, run.max_markov_error);
-    if (run.left_envelope) times << ' ' << static_cast<int>(run.first_exit_s) << " s";
-  }
+  for (const auto& run : runs) worst = std::max(worst, run.max_markov_error);
+  return worst;
+}
+
+int exits(const Runs& runs) {
+  int count = 0;
+  for (const auto& run : runs) count += run.left_envelope ? 1 : 0;
+  return count;
+}
+
+std::string per_seed_errors(const Runs& runs) {
   std::ostringstream text;
-  text << exits << '/' << kSeeds << " runs out of envelope (first exits:" << times.str()
-       << "), worst weak-input Markov error " << worst;
+  text.precision(3);
+  for (const auto& run : runs) text << ' ' << run.max_markov_error;
+  return text.str();
+}
+
+std::string summary(const Runs& runs) {
+  std::ostringstream times;
+  for (const auto& run : runs)
+    if (run.left_envelope) times << ' ' << static_cast<int>(run.first_exit_s) << " s";
+  std::ostringstream text;
+  text << exits(runs) << '/' << kSeeds << " runs out of envelope (first exits:" << times.str()
+       << "), worst weak-input Markov error " << worst_error(runs);
   return text.str();
 }
 
 TEST(SpcLongRun, RecommendedSettingsHoldTwentyMinutesOnEverySeed) {
-  RunResult runs[kSeeds];
-  for (int s = 0; s < kSeeds; ++s) runs[s] = hold(recommended_params(), 1000u + static_cast<unsigned>(s));
+  const Runs& runs = recommended_runs();
   const std::string text = summary(runs);
   RecordProperty("recommended", text);
   std::printf("[ SpcLongRun ] recommended settings: %s\n", text.c_str());
   for (int s = 0; s < kSeeds; ++s) {
-    EXPECT_FALSE(runs[s].left_envelope) << "seed " << s;
-    EXPECT_LT(runs[s].max_markov_error, 1.0) << "seed " << s;
+    EXPECT_FALSE(runs[static_cast<std::size_t>(s)].left_envelope) << "seed " << s;
+    EXPECT_LT(runs[static_cast<std::size_t>(s)].max_markov_error, 1.0) << "seed " << s;
   }
 }
 
 TEST(SpcLongRun, PaperLiteralSettingsAreRunAndReported) {
-  RunResult runs[kSeeds];
-  for (int s = 0; s < kSeeds; ++s) runs[s] = hold(paper_params(), 1000u + static_cast<unsigned>(s));
+  const Runs runs = hold_every_seed(paper_params());
   const std::string text = summary(runs);
   RecordProperty("paper_literal", text);
   std::printf("[ SpcLongRun ] paper literal settings: %s\n", text.c_str());
   int finished = 0;
   for (const auto& run : runs) finished += std::isfinite(run.final_markov_error) ? 1 : 0;
   EXPECT_EQ(finished, kSeeds);  // every run completes; the outcome itself is reported
+}
+
+TEST(SpcLongRun, WithoutThePriorFloorTheRecommendedSettingsDrift) {
+  SpcParams params = recommended_params();
+  params.prior_floor = 0.0;
+  const Runs runs = hold_every_seed(params);
+  const std::string text = summary(runs);
+  RecordProperty("no_prior_floor", text);
+  std::printf("[ SpcLongRun ] recommended without prior floor: %s\n", text.c_str());
+  std::printf("[ SpcLongRun ] worst error per seed, floor 0.1:%s; no floor:%s\n",
+              per_seed_errors(recommended_runs()).c_str(), per_seed_errors(runs).c_str());
+}
+
+TEST(SpcLongRun, RidgeTowardZeroInPlaceOfThePriorFloor) {
+  SpcParams params = recommended_params();
+  params.prior_floor = 0.0;
+  params.ridge = 0.01;
+  const Runs runs = hold_every_seed(params);
+  const std::string text = summary(runs);
+  RecordProperty("ridge", text);
+  std::printf("[ SpcLongRun ] recommended, ridge 0.01 instead of the prior floor: %s\n", text.c_str());
+  std::printf("[ SpcLongRun ] worst error per seed, ridge:%s\n", per_seed_errors(runs).c_str());
+}
+
+TEST(SpcLongRun, ReadaptsToAGainSignFlipWithThePriorFloor) {
+  for (int input = 0; input < 2; ++input) {
+    for (int s = 0; s < 4; ++s) {
+      const RunResult run = hold(recommended_params(), 1000u + static_cast<unsigned>(s), {input, 6000});
+      std::printf("[ SpcLongRun ] flip input %d seed %d: before %.3f readapt %d samples (%s), exit %d, final %.3f\n", input,
+                  s, run.error_before_flip, run.readapt_samples, run.readapted ? "yes" : "no", run.left_envelope ? 1 : 0,
+                  run.final_markov_error);
+    }
+  }
 }
 
 }  // namespace
