@@ -71,14 +71,19 @@ SpcParams paper_params() {  // Sec. V: p = f = N_p = 20, N_c = 5, λ = 0.995, no
   return params;
 }
 
-// An abrupt plant change mid-hold: B(input, input) → −B(input, input) at sample `at`.
-struct GainFlip {
+// An abrupt plant change mid-hold: B(input, input) → factor·B(input, input) at sample `at`. From
+// then on output 0's reference pulses ±kPulse, 10 s each side, as the prototype's fault runs kept
+// manoeuvring after the fault: under a constant reference the closed loop carries too little
+// information to re-learn (docs/spc.md §3).
+struct GainChange {
   int input = -1;  // −1: no change
   int at = 0;
+  double factor = -1.0;
 };
+constexpr double kPulse = 0.5;
 
-// The flipped column has re-adapted once its relative Markov error stays below this (it is 2 right
-// after the flip, 0.66 is the worst the recommended settings reach in a fault-free hold).
+// The changed column has re-adapted once its relative Markov error stays below this (it is 2 right
+// after a sign flip; 0.66 is the worst the recommended settings reach in a fault-free hold).
 constexpr double kReadaptThreshold = 0.5;
 
 struct RunResult {
@@ -86,8 +91,8 @@ struct RunResult {
   double first_exit_s = 0.0;
   double max_markov_error = 0.0;  // relative, weak-input column, sampled every 100 s
   double final_markov_error = 0.0;
-  double error_before_flip = 0.0;  // flipped column, against the pre-flip truth
-  int readapt_samples = -1;        // flip to the last sample above kReadaptThreshold (+1)
+  double error_before_flip = 0.0;  // changed column, against the pre-change truth
+  int readapt_samples = -1;        // change to the last sample above kReadaptThreshold (+1)
   bool readapted = false;          // below the threshold at the end of the hold
 };
 
@@ -99,7 +104,7 @@ double column_error(const Spc& spc, const MatrixXd& h_true, int input) {
 
 double weak_column_error(const Spc& spc, const MatrixXd& h_true) { return column_error(spc, h_true, 1); }
 
-RunResult hold(const SpcParams& params, std::uint64_t seed, GainFlip flip = {}) {
+RunResult hold(const SpcParams& params, std::uint64_t seed, GainChange flip = {}) {
   test::InnovationPlant plant = weak_input_plant();
   test::Normal normal(seed);
   const SpcOperatingPoint op{{0.0, 0.0}, {1.0, 1.0}, {0.0, 0.0}, {1.0, 1.0}};
@@ -119,15 +124,16 @@ RunResult hold(const SpcParams& params, std::uint64_t seed, GainFlip flip = {}) 
   plant.x.setZero();
   const VectorXd limit = VectorXd::Constant(2, 3.0), rate = VectorXd::Constant(2, 0.3);
   spc.set_input_limits(-limit, limit, -rate, rate);
-  const VectorXd r = VectorXd::Zero(2);
+  VectorXd r = VectorXd::Zero(2);
   RunResult result;
   int last_above = -1;
   for (int k = 0; k < kHoldSamples; ++k) {
     if (flip.input >= 0 && k == flip.at) {
       result.error_before_flip = column_error(spc, h_true, flip.input);
-      plant.B(flip.input, flip.input) = -plant.B(flip.input, flip.input);
+      plant.B(flip.input, flip.input) *= flip.factor;
       h_true = plant.markov(params.prediction_horizon);
     }
+    if (flip.input >= 0 && k >= flip.at) r(0) = ((k - flip.at) / 100) % 2 == 0 ? kPulse : -kPulse;
     const VectorXd e = plant.noise_std * normal.vector(2);
     const VectorXd y = plant.output(e);
     if (!(y.cwiseAbs().maxCoeff() <= kEnvelope) && !result.left_envelope) {
@@ -210,36 +216,49 @@ TEST(SpcLongRun, PaperLiteralSettingsAreRunAndReported) {
   EXPECT_EQ(finished, kSeeds);  // every run completes; the outcome itself is reported
 }
 
+// Finding: plain λ = 0.999 drifts in long holds, the prior floor keeps the Markov error flat.
 TEST(SpcLongRun, WithoutThePriorFloorTheRecommendedSettingsDrift) {
   SpcParams params = recommended_params();
   params.prior_floor = 0.0;
   const Runs runs = hold_every_seed(params);
+  const Runs& floored = recommended_runs();
   const std::string text = summary(runs);
   RecordProperty("no_prior_floor", text);
   std::printf("[ SpcLongRun ] recommended without prior floor: %s\n", text.c_str());
-  std::printf("[ SpcLongRun ] worst error per seed, floor 0.1:%s; no floor:%s\n",
-              per_seed_errors(recommended_runs()).c_str(), per_seed_errors(runs).c_str());
+  std::printf("[ SpcLongRun ] worst error per seed, floor 0.1:%s; no floor:%s\n", per_seed_errors(floored).c_str(),
+              per_seed_errors(runs).c_str());
+  for (std::size_t s = 0; s < runs.size(); ++s)
+    EXPECT_GT(runs[s].max_markov_error, 10.0 * floored[s].max_markov_error) << "seed " << s;
 }
 
-TEST(SpcLongRun, RidgeTowardZeroInPlaceOfThePriorFloor) {
+// Finding: a ridge toward zero does not do the floor's job (the prototype also saw more envelope
+// exits; that part is recorded, not asserted: docs/spc.md §3).
+TEST(SpcLongRun, RidgeTowardZeroInPlaceOfThePriorFloorDrifts) {
   SpcParams params = recommended_params();
   params.prior_floor = 0.0;
-  params.ridge = 0.01;
+  params.ridge = 0.01;  // the prototype's smallest harmful δ
   const Runs runs = hold_every_seed(params);
+  const Runs& floored = recommended_runs();
   const std::string text = summary(runs);
   RecordProperty("ridge", text);
   std::printf("[ SpcLongRun ] recommended, ridge 0.01 instead of the prior floor: %s\n", text.c_str());
   std::printf("[ SpcLongRun ] worst error per seed, ridge:%s\n", per_seed_errors(runs).c_str());
+  for (std::size_t s = 0; s < runs.size(); ++s)
+    EXPECT_GT(runs[s].max_markov_error, 10.0 * floored[s].max_markov_error) << "seed " << s;
 }
 
-TEST(SpcLongRun, ReadaptsToAGainSignFlipWithThePriorFloor) {
-  for (int input = 0; input < 2; ++input) {
-    for (int s = 0; s < 4; ++s) {
-      const RunResult run = hold(recommended_params(), 1000u + static_cast<unsigned>(s), {input, 6000});
-      std::printf("[ SpcLongRun ] flip input %d seed %d: before %.3f readapt %d samples (%s), exit %d, final %.3f\n", input,
-                  s, run.error_before_flip, run.readapt_samples, run.readapted ? "yes" : "no", run.left_envelope ? 1 : 0,
-                  run.final_markov_error);
-    }
+// Finding: with the floor the predictor still re-adapts after a fault (17 s on the 747). Here:
+// the weak input's gain flips sign at 5 min, the reference then pulses; 2 seeds.
+TEST(SpcLongRun, WithThePriorFloorReadaptsToAWeakInputSignFlip) {
+  constexpr int kReadaptBound = 3000;  // samples (300 s); measured 514 and 2107
+  for (unsigned s = 0; s < 2; ++s) {
+    const RunResult run = hold(recommended_params(), 1000u + s, {1, 3000, -1.0});
+    std::printf("[ SpcLongRun ] weak-input sign flip, seed %u: error %.3f before, re-adapted (error < %.1f for good) "
+                "after %d samples; %s envelope\n",
+                s, run.error_before_flip, kReadaptThreshold, run.readapt_samples, run.left_envelope ? "left the" : "inside the");
+    EXPECT_TRUE(run.readapted) << "seed " << s;
+    EXPECT_LE(run.readapt_samples, kReadaptBound) << "seed " << s;
+    EXPECT_FALSE(run.left_envelope) << "seed " << s;
   }
 }
 
