@@ -91,7 +91,7 @@ struct RunResult {
   double first_exit_s = 0.0;
   double max_markov_error = 0.0;  // relative, weak-input column, sampled every 100 s
   double final_markov_error = 0.0;
-  double error_before_flip = 0.0;  // changed column, against the pre-change truth
+  double error_before_change = 0.0;  // changed column, against the pre-change truth
   int readapt_samples = -1;        // change to the last sample above kReadaptThreshold (+1)
   bool readapted = false;          // below the threshold at the end of the hold
 };
@@ -104,7 +104,7 @@ double column_error(const Spc& spc, const MatrixXd& h_true, int input) {
 
 double weak_column_error(const Spc& spc, const MatrixXd& h_true) { return column_error(spc, h_true, 1); }
 
-RunResult hold(const SpcParams& params, std::uint64_t seed, GainChange flip = {}) {
+RunResult hold(const SpcParams& params, std::uint64_t seed, GainChange change = {}) {
   test::InnovationPlant plant = weak_input_plant();
   test::Normal normal(seed);
   const SpcOperatingPoint op{{0.0, 0.0}, {1.0, 1.0}, {0.0, 0.0}, {1.0, 1.0}};
@@ -128,12 +128,12 @@ RunResult hold(const SpcParams& params, std::uint64_t seed, GainChange flip = {}
   RunResult result;
   int last_above = -1;
   for (int k = 0; k < kHoldSamples; ++k) {
-    if (flip.input >= 0 && k == flip.at) {
-      result.error_before_flip = column_error(spc, h_true, flip.input);
-      plant.B(flip.input, flip.input) *= flip.factor;
+    if (change.input >= 0 && k == change.at) {
+      result.error_before_change = column_error(spc, h_true, change.input);
+      plant.B(change.input, change.input) *= change.factor;
       h_true = plant.markov(params.prediction_horizon);
     }
-    if (flip.input >= 0 && k >= flip.at) r(0) = ((k - flip.at) / 100) % 2 == 0 ? kPulse : -kPulse;
+    if (change.input >= 0 && k >= change.at) r(0) = ((k - change.at) / 100) % 2 == 0 ? kPulse : -kPulse;
     const VectorXd e = plant.noise_std * normal.vector(2);
     const VectorXd y = plant.output(e);
     if (!(y.cwiseAbs().maxCoeff() <= kEnvelope) && !result.left_envelope) {
@@ -142,11 +142,11 @@ RunResult hold(const SpcParams& params, std::uint64_t seed, GainChange flip = {}
     }
     plant.advance(spc.step(y, r), e);
     if ((k + 1) % 1000 == 0) result.max_markov_error = std::max(result.max_markov_error, weak_column_error(spc, h_true));
-    if (flip.input >= 0 && k >= flip.at && !(column_error(spc, h_true, flip.input) < kReadaptThreshold)) last_above = k;
+    if (change.input >= 0 && k >= change.at && !(column_error(spc, h_true, change.input) < kReadaptThreshold)) last_above = k;
   }
   result.final_markov_error = weak_column_error(spc, h_true);
-  if (flip.input >= 0) {
-    result.readapt_samples = last_above - flip.at + 1;
+  if (change.input >= 0) {
+    result.readapt_samples = last_above - change.at + 1;
     result.readapted = last_above < kHoldSamples - 1;
   }
   return result;
@@ -255,7 +255,7 @@ TEST(SpcLongRun, WithThePriorFloorReadaptsToAWeakInputSignFlip) {
     const RunResult run = hold(recommended_params(), 1000u + s, {1, 3000, -1.0});
     std::printf("[ SpcLongRun ] weak-input sign flip, seed %u: error %.3f before, re-adapted (error < %.1f for good) "
                 "after %d samples; %s envelope\n",
-                s, run.error_before_flip, kReadaptThreshold, run.readapt_samples, run.left_envelope ? "left the" : "inside the");
+                s, run.error_before_change, kReadaptThreshold, run.readapt_samples, run.left_envelope ? "left the" : "inside the");
     EXPECT_TRUE(run.readapted) << "seed " << s;
     EXPECT_LE(run.readapt_samples, kReadaptBound) << "seed " << s;
     EXPECT_FALSE(run.left_envelope) << "seed " << s;
