@@ -173,9 +173,9 @@ ModelSet build_b747_model_set(const aircraft::Model& model, const aircraft::Data
   nominal.u_op = Eigen::Map<const Eigen::VectorXd>(trim.u.values.data(), m);
   const aircraft::Outputs y_trim = aircraft::true_outputs(aircraft::observe(model, data, trim.x.data()));
   nominal.y_op = Eigen::Map<const Eigen::VectorXd>(y_trim.values.data(), p);
-  // 60 s of filtering from the process noise alone.
-  nominal.P0 = filtered_covariance(nominal.A, nominal.C, nominal.Q, nominal.R,
-                                   static_cast<int>(std::lround(60 / params.sample_time_s)));
+  // At least a minute of filtering from the process noise alone (2^10 samples at 10 Hz).
+  const int doublings = static_cast<int>(std::ceil(std::log2(60 / params.sample_time_s)));
+  nominal.P0 = filtered_covariance(nominal.A, nominal.C, nominal.Q, nominal.R, doublings);
 
   ModelSet set = build_fault_model_set(nominal, b747_faults(), params.faults, params.sample_time_s);
   set.wrapped_outputs = {static_cast<Eigen::Index>(aircraft::index(aircraft::Output::psi))};

@@ -7,15 +7,26 @@
 namespace b747::fdi {
 
 Eigen::MatrixXd filtered_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
-                                    const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, int steps) {
-  const LinearModel model{"", A, Eigen::MatrixXd::Zero(A.rows(), 1), C, Q, {}};
-  KalmanFilter filter(A.rows(), C.rows());
-  filter.set(Eigen::VectorXd::Zero(A.rows()), Q);
-  const Eigen::VectorXd u = Eigen::VectorXd::Zero(1), y = Eigen::VectorXd::Zero(C.rows());
-  for (int k = 0; k < steps; ++k) {
-    filter.predict(model, u);
-    filter.update(C, R, y);
+                                    const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, int doublings) {
+  if (doublings < 0 || doublings > 30) throw std::invalid_argument("filtered_covariance: doublings out of 0..30");
+  // The predicted covariance obeys Π⁺ = A Π (I + G Π)⁻¹ A' + Q with G = C' R⁻¹ C. The doubling
+  // algorithm composes that map with itself: after step k, H is Π after 2^k samples from Π = 0.
+  const Eigen::Index n = A.rows();
+  Eigen::MatrixXd alpha = A.transpose();
+  Eigen::MatrixXd G = C.transpose() * R.llt().solve(C);
+  Eigen::MatrixXd H = Q;
+  for (int k = 0; k < doublings; ++k) {
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Eigen::MatrixXd::Identity(n, n) + G * H);
+    const Eigen::MatrixXd alpha_solved = lu.solve(alpha), G_solved = lu.solve(G);
+    Eigen::MatrixXd G_next = G + alpha * G_solved * alpha.transpose();
+    Eigen::MatrixXd H_next = H + alpha.transpose() * H * alpha_solved;
+    alpha = alpha * alpha_solved;
+    G = 0.5 * (G_next + G_next.transpose());
+    H = 0.5 * (H_next + H_next.transpose());
   }
+  KalmanFilter filter(n, C.rows());
+  filter.set(Eigen::VectorXd::Zero(n), H);
+  filter.update(C, R, Eigen::VectorXd::Zero(C.rows()));
   return filter.P();
 }
 
@@ -29,8 +40,8 @@ KalmanFilter::KalmanFilter(Eigen::Index num_states, Eigen::Index num_outputs)
       nn2_(num_states, num_states),
       CP_(num_outputs, num_states),
       S_(Eigen::MatrixXd::Identity(num_outputs, num_outputs)),
-      K_(num_states, num_outputs),
-      KR_(num_states, num_outputs),
+      Kt_(num_outputs, num_states),
+      W_(num_outputs, num_states),
       llt_(num_outputs) {
   llt_.compute(S_);  // sets the decomposition's status, which copying the filter reads
 }
@@ -71,16 +82,18 @@ void KalmanFilter::update(const Eigen::MatrixXd& C, const Eigen::MatrixXd& R,
   log_likelihood_ = -0.5 * (nis_ + log_det_S + p * std::log(2 * std::numbers::pi));
 
   // K' = S⁻¹ C P (S and P symmetric).
-  llt_.solveInPlace(CP_);
-  K_ = CP_.transpose();
-  x_.noalias() += K_ * r_;
-  // Joseph form: P = (I − K C) P (I − K C)' + K R K'.
-  nn_.setIdentity();
-  nn_.noalias() -= K_ * C;
-  nn2_.noalias() = nn_ * P_;
-  P_.noalias() = nn2_ * nn_.transpose();
-  KR_.noalias() = K_ * R;
-  P_.noalias() += KR_ * K_.transpose();
+  Kt_ = CP_;
+  llt_.solveInPlace(Kt_);
+  x_.noalias() += Kt_.transpose() * r_;
+  // The Joseph form (I − K C) P (I − K C)' + K R K', multiplied out, is P − K C P − (K C P)' + K S K'
+  // for any gain K: a rounded K still errs only to second order in P. Written P + D + D' with
+  // D = K (½ S K' − C P), it costs two n²·p products where the Joseph form takes two n³.
+  W_.noalias() = S_ * Kt_;
+  W_ *= 0.5;
+  W_ -= CP_;
+  nn_.noalias() = Kt_.transpose() * W_;
+  nn2_ = nn_ + nn_.transpose();
+  P_ += nn2_;
   nn_ = P_.transpose();
   P_ += nn_;
   P_ *= 0.5;

@@ -23,6 +23,7 @@
 #include "fdi/classifier.h"
 #include "fdi/discretize.h"
 #include "fdi/fdi_config.h"
+#include "fdi/kalman_filter.h"
 
 namespace b747::fdi {
 namespace {
@@ -261,6 +262,33 @@ TEST(B747Models, SetHasTheFourModelsAndTheirParameters) {
 
 // The residualised servos change the response only at high frequency: below 1 rad/s the
 // reduced model's frequency response matches the full linearisation's.
+// The set starts from the filtered covariance after 2^10 samples; the doubling that computes it
+// must agree with the sample-by-sample recursion also on the 747, whose attitude sensors have
+// a tiny R.
+TEST(B747Models, StartingCovarianceIsTheRecursionsAfter1024Samples) {
+  const ModelSet& set = model_set();
+  Eigen::Index n0 = set.num_states();
+  for (const LinearModel& m : set.models)
+    for (const FaultParameter& parameter : m.parameters) n0 = std::min(n0, parameter.state);
+  const LinearModel& healthy = set.models[0];
+  const LinearModel airframe{"", healthy.A.topLeftCorner(n0, n0), healthy.B.topRows(n0),
+                             healthy.C.leftCols(n0), healthy.Q.topLeftCorner(n0, n0), {}};
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(set.num_inputs());
+  const Eigen::VectorXd y = Eigen::VectorXd::Zero(set.num_outputs());
+  KalmanFilter filter(n0, set.num_outputs());
+  filter.set(Eigen::VectorXd::Zero(n0), airframe.Q);
+  for (int sample = 1; sample < 1024; ++sample) {
+    filter.update(airframe.C, set.R, y);
+    filter.predict(airframe, u);
+  }
+  filter.update(airframe.C, set.R, y);
+  const Eigen::MatrixXd P0 = set.P0.topLeftCorner(n0, n0);
+  EXPECT_LT((P0 - filter.P()).norm(), 1e-8 * filter.P().norm());
+  // positive semidefinite: some directions carry no process noise, so to rounding
+  const Eigen::VectorXd eigenvalues = P0.selfadjointView<Eigen::Lower>().eigenvalues();
+  EXPECT_GT(eigenvalues.minCoeff(), -1e-15 * eigenvalues.maxCoeff());
+}
+
 TEST(B747Models, ReductionKeepsTheLowFrequencyResponse) {
   const aircraft::LinearModel lin =
       aircraft::linearize(model(), aircraft::make_data(model()), paper_trim().x, paper_trim().u);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "fdi/chi_square.h"
@@ -87,6 +89,53 @@ TEST(KalmanFilter, WrongModelFailsTheSameTests) {
   const WhitenessStatistics s = whiteness(plant, wrong, 12, 20000);
   EXPECT_GT(s.lag_statistic, chi_square_quantile(0.999, kLags * 49.0));
   EXPECT_GT(s.nis_sum, chi_square_quantile(0.9995, s.samples * 7.0));
+}
+
+// The update multiplies the Joseph form out; on a covariance with a tiny-noise output it must
+// still give the Joseph form's P and the textbook gain.
+TEST(KalmanFilter, UpdateEqualsTheJosephForm) {
+  const NominalModel plant = testing::random_plant(8, 4, 7, 21);
+  std::mt19937_64 rng(22);
+  std::normal_distribution<double> normal;
+  const Eigen::MatrixXd F = Eigen::MatrixXd::NullaryExpr(8, 8, [&] { return normal(rng); });
+  const Eigen::MatrixXd P = F * F.transpose() + 1e-3 * Eigen::MatrixXd::Identity(8, 8);
+  Eigen::MatrixXd R = plant.R;
+  R(0, 0) = 1e-11;  // an attitude sensor of Table 2
+  const Eigen::VectorXd x = Eigen::VectorXd::NullaryExpr(8, [&] { return normal(rng); });
+  const Eigen::VectorXd y = Eigen::VectorXd::NullaryExpr(7, [&] { return normal(rng); });
+  KalmanFilter filter(8, 7);
+  filter.set(x, P);
+  filter.update(plant.C, R, y);
+
+  const Eigen::MatrixXd S = plant.C * P * plant.C.transpose() + R;
+  const Eigen::MatrixXd K = P * plant.C.transpose() * S.inverse();
+  const Eigen::MatrixXd I_KC = Eigen::MatrixXd::Identity(8, 8) - K * plant.C;
+  const Eigen::MatrixXd joseph = I_KC * P * I_KC.transpose() + K * R * K.transpose();
+  EXPECT_LT((filter.P() - joseph).norm(), 1e-10 * joseph.norm());
+  EXPECT_LT((filter.x() - (x + K * (y - plant.C * x))).norm(), 1e-10 * x.norm());
+  EXPECT_EQ(filter.P(), filter.P().transpose());
+  EXPECT_GT(filter.P().selfadjointView<Eigen::Lower>().eigenvalues().minCoeff(), 0);
+}
+
+// The doubling's covariance after 2^k samples against the sample-by-sample recursion.
+TEST(KalmanFilter, FilteredCovarianceByDoublingEqualsTheRecursion) {
+  const NominalModel plant = testing::random_plant(8, 4, 7, 31);
+  const LinearModel model{"", plant.A, plant.B, plant.C, plant.Q, {}};
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(4), y = Eigen::VectorXd::Zero(7);
+  KalmanFilter filter(8, 7);
+  filter.set(Eigen::VectorXd::Zero(8), plant.Q);  // the predicted covariance at the first sample
+  int samples = 1;
+  for (int doublings = 0; doublings <= 10; ++doublings) {
+    for (; samples < (1 << doublings); ++samples) {
+      filter.update(plant.C, plant.R, y);
+      filter.predict(model, u);
+    }
+    KalmanFilter last = filter;
+    last.update(plant.C, plant.R, y);
+    const Eigen::MatrixXd doubled = filtered_covariance(plant.A, plant.C, plant.Q, plant.R, doublings);
+    EXPECT_LT((doubled - last.P()).norm(), 1e-10 * last.P().norm()) << doublings << " doublings";
+  }
+  EXPECT_THROW(filtered_covariance(plant.A, plant.C, plant.Q, plant.R, -1), std::invalid_argument);
 }
 
 }  // namespace

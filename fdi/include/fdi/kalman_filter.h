@@ -8,12 +8,13 @@
 
 namespace b747::fdi {
 
-// The filtered covariance P after `steps` samples of the Riccati recursion for x⁺ = A x + w,
-// y = C x + v, started from Q: a starting covariance consistent with the noise. (On the 747
-// model the recursion does not settle to 1e-10 even after 10 000 steps: the relative change
-// stays ~1e-7 per step, a weakly observable direction, so a fixed horizon is used.)
+// The filtered covariance P after 2^doublings samples of the Riccati recursion for x⁺ = A x + w,
+// y = C x + v, from a predicted covariance of Q at the first sample: a starting covariance
+// consistent with the noise. Computed by doubling, so a minute of samples takes ten steps. (On
+// the 747 model the recursion does not settle to 1e-10 even after 10 000 steps: the relative
+// change stays ~1e-7 per step, a weakly observable direction, so a fixed horizon is used.)
 Eigen::MatrixXd filtered_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
-                                    const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, int steps);
+                                    const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, int doublings);
 
 class KalmanFilter {
  public:
@@ -22,7 +23,8 @@ class KalmanFilter {
   void set(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::MatrixXd>& P);
   // x⁻ = A x + B u, P⁻ = A P A' + Q.
   void predict(const LinearModel& model, const Eigen::Ref<const Eigen::VectorXd>& u);
-  // Measurement update with the Joseph form (keeps P symmetric positive definite with tiny R).
+  // Measurement update in the Joseph form, multiplied out (keeps P symmetric positive definite
+  // with tiny R).
   void update(const Eigen::MatrixXd& C, const Eigen::MatrixXd& R,
               const Eigen::Ref<const Eigen::VectorXd>& y);
 
@@ -39,7 +41,7 @@ class KalmanFilter {
   Eigen::MatrixXd P_;
   // Workspace.
   Eigen::VectorXd xn_, r_, whitened_;
-  Eigen::MatrixXd nn_, nn2_, CP_, S_, K_, KR_;
+  Eigen::MatrixXd nn_, nn2_, CP_, S_, Kt_, W_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   double nis_ = 0, log_likelihood_ = 0;
 };
