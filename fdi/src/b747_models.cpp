@@ -173,8 +173,10 @@ ModelSet build_b747_model_set(const aircraft::Model& model, const aircraft::Data
   nominal.u_op = Eigen::Map<const Eigen::VectorXd>(trim.u.values.data(), m);
   const aircraft::Outputs y_trim = aircraft::true_outputs(aircraft::observe(model, data, trim.x.data()));
   nominal.y_op = Eigen::Map<const Eigen::VectorXd>(y_trim.values.data(), p);
-  // At least a minute of filtering from the process noise alone (2^10 samples at 10 Hz).
-  const int doublings = static_cast<int>(std::ceil(std::log2(60 / params.sample_time_s)));
+  // Up to a minute of filtering from the process noise alone (2^9 samples at 10 Hz). The
+  // classifier is sensitive to this horizon: 2^10 samples delayed the elevator lock of seed 1
+  // from 25.6 to 95.5 s (docs/fdi.md).
+  const int doublings = static_cast<int>(std::floor(std::log2(60 / params.sample_time_s)));
   nominal.P0 = filtered_covariance(nominal.A, nominal.C, nominal.Q, nominal.R, doublings);
 
   ModelSet set = build_fault_model_set(nominal, b747_faults(), params.faults, params.sample_time_s);

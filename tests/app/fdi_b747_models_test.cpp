@@ -262,10 +262,10 @@ TEST(B747Models, SetHasTheFourModelsAndTheirParameters) {
 
 // The residualised servos change the response only at high frequency: below 1 rad/s the
 // reduced model's frequency response matches the full linearisation's.
-// The set starts from the filtered covariance after 2^10 samples; the doubling that computes it
+// The set starts from the filtered covariance after 2^9 samples; the doubling that computes it
 // must agree with the sample-by-sample recursion also on the 747, whose attitude sensors have
 // a tiny R.
-TEST(B747Models, StartingCovarianceIsTheRecursionsAfter1024Samples) {
+TEST(B747Models, StartingCovarianceIsTheRecursionsAfter512Samples) {
   const ModelSet& set = model_set();
   Eigen::Index n0 = set.num_states();
   for (const LinearModel& m : set.models)
@@ -277,7 +277,7 @@ TEST(B747Models, StartingCovarianceIsTheRecursionsAfter1024Samples) {
   const Eigen::VectorXd y = Eigen::VectorXd::Zero(set.num_outputs());
   KalmanFilter filter(n0, set.num_outputs());
   filter.set(Eigen::VectorXd::Zero(n0), airframe.Q);
-  for (int sample = 1; sample < 1024; ++sample) {
+  for (int sample = 1; sample < 512; ++sample) {
     filter.update(airframe.C, set.R, y);
     filter.predict(airframe, u);
   }
