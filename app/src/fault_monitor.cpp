@@ -172,8 +172,17 @@ void FaultMonitor::step(double t_s, const aircraft::Outputs& measured, const air
   sin_gamma_avg_ += a * (sin_flight_path(measured) - sin_gamma_avg_);
   // Re-linearise only while the models still explain the data: a rebuild restarts the windows,
   // and a fault's departure from the condition must be declared, not linearised about.
+  // An unanticipated declaration is final (nothing follows it), so the bank stops with it; its
+  // channels read missing from then on.
+  if (latched_.unanticipated()) {
+    if (log_) {
+      channels_->g.begin_sample(t_s);
+      channels_->g.set(channels_->mode, latched_.value);
+    }
+    return;
+  }
   const bool consistent = classifier_->nis_window_full() && classifier_->explains(explaining_model());
-  if (!latched_.unanticipated() && consistent &&
+  if (consistent &&
       (std::abs(bank_avg_rad_ - op_.bank_rad) > s.bank_step_rad ||
        std::abs(V_avg_mps_ - op_.V_tas_mps) > s.airspeed_step_mps || std::abs(h_avg_m_ - op_.h_m) > s.altitude_step_m))
     reschedule(t_s, measured, held);

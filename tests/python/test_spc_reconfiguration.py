@@ -38,6 +38,7 @@ class Reconfiguration(unittest.TestCase):
                 input_set = f["control/spc/input_set"][:]
                 t_fdi = f["fdi/time_s"][:]
                 mode = f["fdi/mode"][:]
+                nominal_weight = f["fdi/weights/nominal"][:]
                 t_plant = f["plant/time_s"][:]
                 commands = {c: f["plant/commands/" + c][:] for c in RATE_DEG_S}
                 events = [(float(a), text(b), text(c)) for a, b, c in
@@ -52,6 +53,10 @@ class Reconfiguration(unittest.TestCase):
         self.assertTrue(np.all(input_set[:switched[0]] == 0))
         if mode[declared[0]] < 0:
             self.assertEqual(input_set[switched[0]], UNANTICIPATED)
+            # the declaration is final: the bank stops after it, its channels read missing
+            self.assertTrue(np.all(mode[declared[0]:] == -1))
+            self.assertTrue(np.all(np.isfinite(nominal_weight[:declared[0] + 1])))
+            self.assertTrue(np.all(np.isnan(nominal_weight[declared[0] + 1:])))
         self.assertIn((t_declared, "reconfiguration", "input set " + labels[input_set[switched[0]]]),
                       events)
         # bumpless: the command held from the switch differs from the one before by at most
