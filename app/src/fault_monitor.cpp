@@ -164,14 +164,6 @@ double FaultMonitor::lock_estimate() const {
 
 void FaultMonitor::step(double t_s, const aircraft::Outputs& measured, const aircraft::Commands& held) {
   using aircraft::Output;
-  const fdi::SchedulingParams& s = config_.scheduling;
-  const double a = config_.classifier.sample_time_s / s.averaging_s;
-  bank_avg_rad_ += a * (measured[Output::phi] - bank_avg_rad_);
-  V_avg_mps_ += a * (measured[Output::V_tas] - V_avg_mps_);
-  h_avg_m_ += a * (measured[Output::h] - h_avg_m_);
-  sin_gamma_avg_ += a * (sin_flight_path(measured) - sin_gamma_avg_);
-  // Re-linearise only while the models still explain the data: a rebuild restarts the windows,
-  // and a fault's departure from the condition must be declared, not linearised about.
   // An unanticipated declaration is final (nothing follows it), so the bank stops with it; its
   // channels read missing from then on.
   if (latched_.unanticipated()) {
@@ -181,6 +173,14 @@ void FaultMonitor::step(double t_s, const aircraft::Outputs& measured, const air
     }
     return;
   }
+  const fdi::SchedulingParams& s = config_.scheduling;
+  const double a = config_.classifier.sample_time_s / s.averaging_s;
+  bank_avg_rad_ += a * (measured[Output::phi] - bank_avg_rad_);
+  V_avg_mps_ += a * (measured[Output::V_tas] - V_avg_mps_);
+  h_avg_m_ += a * (measured[Output::h] - h_avg_m_);
+  sin_gamma_avg_ += a * (sin_flight_path(measured) - sin_gamma_avg_);
+  // Re-linearise only while the models still explain the data: a rebuild restarts the windows,
+  // and a fault's departure from the condition must be declared, not linearised about.
   const bool consistent = classifier_->nis_window_full() && classifier_->explains(explaining_model());
   if (consistent &&
       (std::abs(bank_avg_rad_ - op_.bank_rad) > s.bank_step_rad ||

@@ -87,7 +87,7 @@ void KalmanFilter::update(const Eigen::MatrixXd& C, const Eigen::MatrixXd& R,
   x_.noalias() += Kt_.transpose() * r_;
   // The Joseph form (I − K C) P (I − K C)' + K R K', multiplied out, is P − K C P − (K C P)' + K S K'
   // for any gain K: a rounded K still errs only to second order in P. Written P + D + D' with
-  // D = K (½ S K' − C P), it costs two n²·p products where the Joseph form takes two n³.
+  // D = K (½ S K' − C P), it costs an n·p² and an n²·p product where the Joseph form takes two n³.
   W_.noalias() = S_ * Kt_;
   W_ *= 0.5;
   W_ -= CP_;

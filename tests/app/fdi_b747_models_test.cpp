@@ -260,8 +260,6 @@ TEST(B747Models, SetHasTheFourModelsAndTheirParameters) {
   EXPECT_NEAR(set.y_op[6], 980.0, 1e-9);
 }
 
-// The residualised servos change the response only at high frequency: below 1 rad/s the
-// reduced model's frequency response matches the full linearisation's.
 // The set starts from the filtered covariance after 2^9 samples; the doubling that computes it
 // must agree with the sample-by-sample recursion also on the 747, whose attitude sensors have
 // a tiny R.
@@ -289,6 +287,8 @@ TEST(B747Models, StartingCovarianceIsTheRecursionsAfter512Samples) {
   EXPECT_GT(eigenvalues.minCoeff(), -1e-15 * eigenvalues.maxCoeff());
 }
 
+// The residualised servos change the response only at high frequency: below 1 rad/s the
+// reduced model's frequency response matches the full linearisation's.
 TEST(B747Models, ReductionKeepsTheLowFrequencyResponse) {
   const aircraft::LinearModel lin =
       aircraft::linearize(model(), aircraft::make_data(model()), paper_trim().x, paper_trim().u);

@@ -92,7 +92,7 @@ TEST(KalmanFilter, WrongModelFailsTheSameTests) {
 }
 
 // The update multiplies the Joseph form out; on a covariance with a tiny-noise output it must
-// still give the Joseph form's P and the textbook gain.
+// still give the Joseph form's P and the textbook gain, also in that output's direction.
 TEST(KalmanFilter, UpdateEqualsTheJosephForm) {
   const NominalModel plant = testing::random_plant(8, 4, 7, 21);
   std::mt19937_64 rng(22);
@@ -112,6 +112,12 @@ TEST(KalmanFilter, UpdateEqualsTheJosephForm) {
   const Eigen::MatrixXd I_KC = Eigen::MatrixXd::Identity(8, 8) - K * plant.C;
   const Eigen::MatrixXd joseph = I_KC * P * I_KC.transpose() + K * R * K.transpose();
   EXPECT_LT((filter.P() - joseph).norm(), 1e-10 * joseph.norm());
+  const double c0Pc0 = (plant.C.row(0) * filter.P() * plant.C.row(0).transpose())(0, 0);
+  const double c0Jc0 = (plant.C.row(0) * joseph * plant.C.row(0).transpose())(0, 0);
+  // in the tiny-noise sensor's direction the posterior variance is about R(0, 0); the form
+  // multiplied out cancels terms of the size of P there, and keeps it to 1e-3 of R (5e-4 here)
+  EXPECT_GT(c0Pc0, 0);
+  EXPECT_LT(std::abs(c0Pc0 - c0Jc0), 1e-3 * R(0, 0));
   EXPECT_LT((filter.x() - (x + K * (y - plant.C * x))).norm(), 1e-10 * x.norm());
   EXPECT_EQ(filter.P(), filter.P().transpose());
   EXPECT_GT(filter.P().selfadjointView<Eigen::Lower>().eigenvalues().minCoeff(), 0);

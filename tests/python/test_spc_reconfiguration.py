@@ -53,10 +53,11 @@ class Reconfiguration(unittest.TestCase):
         self.assertTrue(np.all(input_set[:switched[0]] == 0))
         if mode[declared[0]] < 0:
             self.assertEqual(input_set[switched[0]], UNANTICIPATED)
-            # the declaration is final: the bank stops after it, its channels read missing
-            self.assertTrue(np.all(mode[declared[0]:] == -1))
-            self.assertTrue(np.all(np.isfinite(nominal_weight[:declared[0] + 1])))
-            self.assertTrue(np.all(np.isnan(nominal_weight[declared[0] + 1:])))
+        # the paper's runaway is unanticipated, and that declaration is final: the bank stops
+        # after it, its channels read missing
+        self.assertTrue(np.all(mode[declared[0]:] == -1))
+        self.assertTrue(np.all(np.isfinite(nominal_weight[:declared[0] + 1])))
+        self.assertTrue(np.all(np.isnan(nominal_weight[declared[0] + 1:])))
         self.assertIn((t_declared, "reconfiguration", "input set " + labels[input_set[switched[0]]]),
                       events)
         # bumpless: the command held from the switch differs from the one before by at most

@@ -2,7 +2,8 @@
 // trim and linearisation, stepped at 10 Hz on the Table 2 sensor outputs and the 30 commands
 // held over the last interval, logged under /fdi. It runs before the controller in the same
 // control tick (sensors → classifier → outer loop → inner loop), so the SPC reconfigures on the
-// declaration of this tick. Any controller may fly under it; only the SPC acts on its mode.
+// declaration of this tick. Any controller may fly under it; only the SPC acts on its mode. An
+// unanticipated declaration is final, so the bank stops there: /fdi then logs only the mode.
 //
 // Scheduling: while the models explain the data (the nominal one, or the declared anticipated
 // fault's) and nothing unanticipated is declared, when the averaged bank, airspeed or altitude has moved

@@ -10,7 +10,7 @@ namespace b747::fdi {
 
 // The filtered covariance P after 2^doublings samples of the Riccati recursion for x⁺ = A x + w,
 // y = C x + v, from a predicted covariance of Q at the first sample: a starting covariance
-// consistent with the noise. Computed by doubling, so a minute of samples takes ten steps. (On
+// consistent with the noise. Computed by doubling: 2^9 samples take nine steps. (On
 // the 747 model the recursion does not settle to 1e-10 even after 10 000 steps: the relative
 // change stays ~1e-7 per step, a weakly observable direction, so a fixed horizon is used.)
 Eigen::MatrixXd filtered_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
@@ -23,8 +23,9 @@ class KalmanFilter {
   void set(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::MatrixXd>& P);
   // x⁻ = A x + B u, P⁻ = A P A' + Q.
   void predict(const LinearModel& model, const Eigen::Ref<const Eigen::VectorXd>& u);
-  // Measurement update in the Joseph form, multiplied out (keeps P symmetric positive definite
-  // with tiny R).
+  // Measurement update in the Joseph form, multiplied out: like the Joseph form, first-order
+  // insensitive to the gain's rounding, and P kept symmetric. It cancels terms of the size of P,
+  // so in a tiny-noise sensor's direction the posterior variance is good to ~1e-3 of R there.
   void update(const Eigen::MatrixXd& C, const Eigen::MatrixXd& R,
               const Eigen::Ref<const Eigen::VectorXd>& y);
 
