@@ -1,5 +1,5 @@
 """What the Python tests share: where the repository, Debian's interpreter and the build are,
-one quiet flight of b747sim, the Table A1 control names, a test case with its own temporary
+one quiet flight of b747sim, HDF5 strings as str, the Table A1 control names, a test case with its own temporary
 directory, and a look inside a PNG.
 
 Not a test itself (ctest runs tests/python/test_*.py); a test imports it after putting this
@@ -40,14 +40,19 @@ def binary_dir():
     return pathlib.Path(path)
 
 
-def fly(scenario, log, *extra, timeout=120):
-    """Flies `scenario` (relative to the repository root) quietly into `log`; a non-zero exit
-    fails the test with b747sim's stderr."""
+def fly(scenario, log, *extra, timeout=120, exit_codes=(0,)):
+    """Flies `scenario` (relative to the repository root) quietly into `log`; an exit code not
+    in `exit_codes` (3 is a diverged run, with its log) fails the test with b747sim's stderr."""
     out = subprocess.run([b747sim(), str(scenario), "-o", str(log), "-q", *extra], cwd=ROOT,
                          capture_output=True, text=True, timeout=timeout)
-    if out.returncode != 0:
+    if out.returncode not in exit_codes:
         raise AssertionError(f"b747sim failed ({out.returncode}):\n{out.stderr}")
     return out
+
+
+def text(value):
+    """An HDF5 string attribute or dataset element as str (h5py gives bytes or str)."""
+    return value.decode() if isinstance(value, bytes) else value
 
 
 class TempDirTest(unittest.TestCase):

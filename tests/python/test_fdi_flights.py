@@ -6,17 +6,15 @@ T = 23.2 s (the paper's times, Sec. V). Fixed seeds; the many-seed figures are i
 import os
 import pathlib
 import subprocess
+import sys
 import tempfile
 import unittest
 
 import h5py
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-
-
-def text(value):
-    return value.decode() if isinstance(value, bytes) else value
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from b747sim_testing import ROOT, text  # noqa: E402
 
 
 def fly(tmp, scenario, *args):

@@ -10,7 +10,6 @@ air-relative beta by about 0.7 deg RMS); asserted instead: no more sideslip than
 yaw damper leaves on the same seed. Elevator lock: classified, flown on the stabilizer, altitude
 within 50 m from 40 s to the descent, heading change and descent flown. Baselines: the
 elevator lock loses altitude hold (the pitch-up of the paper), the rudder runaway the heading."""
-import subprocess
 import sys
 import pathlib
 
@@ -18,13 +17,9 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from b747sim_testing import ROOT, TempDirTest, b747sim  # noqa: E402
+from b747sim_testing import ROOT, TempDirTest, fly, text  # noqa: E402
 
 ELEVATOR_LOCK_SET = 1  # /control/spc/input_set labels: nominal, elevator_lock, unanticipated
-
-
-def text(value):
-    return value.decode() if isinstance(value, bytes) else value
 
 
 def rms(x):
@@ -55,10 +50,8 @@ class Flight:
 class PaperFlights(TempDirTest):
     def fly(self, scenario, *extra):
         log = self.dir / (scenario.replace("/", "_") + ".h5")
-        out = subprocess.run([b747sim(), str(ROOT / "scenarios" / (scenario + ".yaml")), "--seed", "1",
-                              "-o", str(log), "-q", *extra], cwd=ROOT, capture_output=True, text=True,
-                             timeout=300)
-        self.assertIn(out.returncode, (0, 3), out.stderr)  # 3: diverged, with its log
+        fly(ROOT / "scenarios" / (scenario + ".yaml"), log, "--seed", "1", *extra, timeout=300,
+            exit_codes=(0, 3))
         return Flight(log)
 
     def assert_heading_change_and_descent(self, flight):

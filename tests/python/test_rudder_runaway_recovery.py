@@ -10,11 +10,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from b747sim_testing import ROOT, TempDirTest, fly  # noqa: E402
-
-
-def text(value):
-    return value.decode() if isinstance(value, bytes) else value
+from b747sim_testing import ROOT, TempDirTest, fly, text  # noqa: E402
 
 
 class RudderRunawayRecovery(TempDirTest):

@@ -9,14 +9,10 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from b747sim_testing import ROOT, TempDirTest, fly  # noqa: E402
+from b747sim_testing import ROOT, TempDirTest, fly, text  # noqa: E402
 
 SET_SIZE = [4, 4, 7]  # inputs of /control/spc/input_set labels: nominal, elevator_lock, unanticipated
 LOGGED_INPUTS = 7
-
-
-def text(value):
-    return value.decode() if isinstance(value, bytes) else value
 
 
 class SpcHealthLog(TempDirTest):

@@ -5,17 +5,15 @@ past window is the flown history, so no command jumps by more than its servo can
 import os
 import pathlib
 import subprocess
+import sys
 import tempfile
 import unittest
 
 import h5py
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-
-
-def text(value):
-    return value.decode() if isinstance(value, bytes) else value
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from b747sim_testing import ROOT, text  # noqa: E402
 # servo rate limits, deg/s (config/b747_100_200.yaml, servos)
 RATE_DEG_S = {"right_inner_aileron": 42.5, "left_inner_aileron": 42.5, "right_outer_aileron": 50,
               "left_outer_aileron": 50, "right_inner_elevator": 37, "left_inner_elevator": 37,
