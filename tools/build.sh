@@ -5,8 +5,11 @@ cd "$(dirname "$0")/.."
 kind=${1:-release}
 case "$kind" in
   release) flags=(-DCMAKE_BUILD_TYPE=Release -DB747SIM_WERROR=ON) ;;
-  # no -Werror here: GCC 12's -Wmaybe-uninitialized misfires inside Eigen under the sanitizers
-  asan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DB747SIM_SANITIZE=ON -DB747SIM_WERROR=OFF) ;;
+  # no -Werror here: GCC 12's -Wmaybe-uninitialized misfires inside Eigen under the sanitizers.
+  # -g1 (line tables only): reports keep file:line, and the tree is a fraction of full -g's 2.6 GB,
+  # which once filled a CI machine's disk.
+  asan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
+               -DB747SIM_SANITIZE=ON -DB747SIM_WERROR=OFF) ;;
   *) echo "usage: tools/build.sh [release|asan]" >&2; exit 2 ;;
 esac
 cmake -S . -B "build/$kind" -G Ninja "${flags[@]}" >/dev/null
