@@ -160,13 +160,13 @@ engines:
   epr_max: 1.5                 # synthesised: typical JT9D-class takeoff EPR (no public map)
   thrust_inclination_deg: 2.5  # CR-2144 thrust line xi (§2.3 [S])
   # synthesised (no JT9D transient data is public, §9.4): lag 1.0 s (§9.4 recommends 1-1.5 s)
-  # and +0.105 EPR/s (20 %/s of rated thrust). 14 CFR 33.73(b) asks flight idle -> 95 % rated
-  # in <= 5 s (§9.4 [S]); from this idle (EPR 1.0, 5 %) the model takes 5.15 s, 3 % over.
-  # +0.12 EPR/s (4.68 s) was tried and not kept: it cost the classifier 2 of 12 elevator-lock
-  # seeds (docs/aircraft-model.md, Engines). Spooling down 0.25 EPR/s, 2.4x the spool-up rate
-  # (synthesised after JSBSim's turbine model, whose N1 spools down 2.4x faster, §9.4 [H]).
+  # and +0.11 EPR/s (21 %/s of rated thrust), the slowest round rate that meets 14 CFR 33.73(b),
+  # flight idle -> 95 % rated in <= 5 s (§9.4 [S]): from this idle (EPR 1.0, 5 %) 4.98 s. The
+  # rule is the only public constraint, and the JT9D was certified to it (docs/aircraft-model.md,
+  # Engines). Spooling down 0.25 EPR/s, 2.3x the spool-up rate (synthesised after JSBSim's
+  # turbine model, whose N1 spools down 2.4x faster, §9.4 [H]).
   time_constant_s: 1.0
-  epr_rate_up_per_s: 0.105
+  epr_rate_up_per_s: 0.11
   epr_rate_down_per_s: 0.25
   # JSBSim generic MilThrust lapse (§9.3 [H]); clamped outside the table.
   lapse_mach: [0.0, 0.2, 0.4]

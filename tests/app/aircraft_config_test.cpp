@@ -383,8 +383,8 @@ TEST(AircraftConfig, DifferentialThrustYawsAndRolls) {
 // (b747-data.md §9.4 [S]). Flight idle is the configured idle EPR (idle_thrust_fraction of
 // rated). The servo law integrated here is checked against its closed form: rate-limited until
 // the lag asks for less than the rate, then exponential with the lag's time constant. The
-// configured spool-up takes 5.15 s, 3 % over the rule (docs/aircraft-model.md, Engines, says
-// why): the test holds the time to what the docs state, so a change to either shows.
+// configured spool-up takes 4.98 s (docs/aircraft-model.md, Engines): the test holds the time to
+// the rule and to what the docs state, so a change to either shows.
 TEST(AircraftConfig, EngineSpoolUpFromFlightIdleFollowsTheServoLaw) {
   const Data d = make_data(model());
   const Model& m = model();
@@ -407,7 +407,8 @@ TEST(AircraftConfig, EngineSpoolUpFromFlightIdleFollowsTheServoLaw) {
   const double closed_form = (e.epr_max - e.epr_idle - r * tau) / r + tau * std::log(r * tau / (e.epr_max - epr_95));
   std::printf("flight idle -> 95 %% rated thrust in %.3f s (closed form %.3f s)\n", t, closed_form);
   EXPECT_NEAR(t, closed_form, 2e-3);
-  EXPECT_NEAR(t, 5.15, 0.01);
+  EXPECT_LE(t, 5.0);
+  EXPECT_NEAR(t, 4.98, 0.01);
 }
 
 // The paper's rudder runaway (Sec. V.C): both rudders at 50 deg/s to -25 deg, held there at
