@@ -2,7 +2,7 @@
 unanticipated no later than the paper's T = 23.2 s, the dead rudder isolated by the SPC's
 dead-input test and held (not banged between its stops), back on its roll reference within 40 s
 of the fault, the heading change within 5 deg by T = 200 s and the descent flown. Seed 8 of the eight
-reported in docs/results.md; the table there lists the two seeds (2, 6) that do not descend."""
+reported in docs/results.md; the table there lists the seed (6) that does not descend."""
 import sys
 import pathlib
 
