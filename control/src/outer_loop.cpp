@@ -7,7 +7,7 @@ namespace b747::control {
 OuterLoop::OuterLoop(const OuterLoopParams& p)
     : altitude_({.kp = p.kp_theta, .ki = p.ki_theta, .kd = p.kd_theta,
                  .out_min = p.gamma_min_rad, .out_max = p.gamma_max_rad,
-                 .integration_band = p.h_integration_band_m}),
+                 .integration_band = p.h_integration_band_m, .derivative_filter_s = p.h_derivative_filter_s}),
       heading_({.kp = p.kp_phi, .ki = p.ki_phi, .kd = p.kd_phi,
                 .out_min = -p.phi_max_rad, .out_max = p.phi_max_rad}),
       alpha_filter_s_(p.alpha_filter_s) {}

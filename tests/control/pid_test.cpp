@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace b747::control {
 namespace {
 
@@ -11,6 +13,18 @@ TEST(Pid, ProportionalIntegralDerivativeTerms) {
   // second step: e = 3, ∫e = 0.1 + 0.3, de/dt = 20
   EXPECT_DOUBLE_EQ(pid.step(3.0, 0.1), 6.0 + 0.5 * 0.4 + 0.1 * 20.0);
   EXPECT_DOUBLE_EQ(pid.step(3.0, 0.1, 0.25), 6.0 + 0.5 * 0.7 + 0.25);
+}
+
+// The filtered D term against the closed form: a ramp e = c t has de/dt = c from the second
+// sample on, so the low-passed rate after k differences is c (1 − a^k), a = exp(−dt/τ).
+TEST(Pid, DerivativeFilterIsTheFirstOrderLagOfTheDifference) {
+  const double dt = 0.1, tau = 1.0, c = 2.0, a = std::exp(-dt / tau);
+  Pid pid({.kp = 0.0, .ki = 0.0, .kd = 1.0, .out_min = -100, .out_max = 100, .derivative_filter_s = tau});
+  EXPECT_DOUBLE_EQ(pid.step(0.0, dt), 0.0);
+  for (int k = 1; k <= 30; ++k) EXPECT_NEAR(pid.step(c * k * dt, dt), c * (1 - std::pow(a, k)), 1e-12) << k;
+  pid.reset();
+  EXPECT_DOUBLE_EQ(pid.step(5.0, dt), 0.0);  // the filter's memory is cleared too
+  EXPECT_NEAR(pid.step(5.0 + c * dt, dt), c * (1 - a), 1e-12);
 }
 
 TEST(Pid, AntiWindupHoldsTheIntegratorWhileSaturated) {

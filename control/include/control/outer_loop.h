@@ -19,6 +19,7 @@ struct OuterLoopParams {
   double phi_max_rad = 0.0;                               // bank limit, symmetric
   double alpha_filter_s = 0.0;  // optional; time constant of the α low-pass, 0 = none (the paper)
   double h_integration_band_m = 0.0;  // optional; eq. 1 integrates only while |h − h_ref| ≤ band, 0 = always
+  double h_derivative_filter_s = 0.0;  // optional; low-pass on eq. 1's altitude rate, 0 = none (the paper)
 
   template <class V> void visit(V& v) {
     v.field("kp_theta", kp_theta, -1.0, 0.0);
@@ -32,6 +33,7 @@ struct OuterLoopParams {
     v.field("phi_max_rad", phi_max_rad, 0.0, 1.0);
     v.optional("alpha_filter_s", alpha_filter_s, 0.0, 60.0);
     v.optional("h_integration_band_m", h_integration_band_m, 0.0, 1.0e4);
+    v.optional("h_derivative_filter_s", h_derivative_filter_s, 0.0, 60.0);
   }
 };
 

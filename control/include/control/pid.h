@@ -1,4 +1,6 @@
 // One PID channel of the outer loop (paper eqs. 1-2): u = P e + I ∫e dt + D de/dt (+ feedforward),
+// de/dt the backward difference, optionally low-passed (first order, exact for a held input):
+// the difference of a noisy measurement is noise divided by the sample time.
 // with an output limit and anti-windup by conditional integration: the integrator stops while
 // the output is saturated and the error would drive it further into the limit, and, if an
 // integration band is set, while |e| exceeds it: a large transient (the capture of a new
@@ -14,6 +16,7 @@ struct PidGains {
   double out_min = -1.0;
   double out_max = 1.0;
   double integration_band = 0.0;  // integrate only while |e| <= band; 0 = always
+  double derivative_filter_s = 0.0;  // time constant of a low-pass on de/dt; 0 = none
 };
 
 class Pid {
@@ -35,6 +38,7 @@ class Pid {
   PidGains gains_;
   double integral_ = 0.0;
   double previous_error_ = 0.0;
+  double derivative_ = 0.0;
   bool has_previous_ = false;
   bool saturated_ = false;
 };
