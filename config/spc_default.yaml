@@ -15,8 +15,8 @@ outer:
   # eq. 1 integrates only within 25 m of the reference: integrating the last 80 m of the descent
   # made the level-off at 100 m undershoot by 11-12 m (docs/closed-loop.md)
   h_integration_band_m: 25
-  # low-pass on eq. 1's altitude rate: the backward difference of the noisy altitude (1 m RMS
-  # at 10 Hz) moved the elevator at 13 deg/s RMS, 5 with it (docs/closed-loop.md)
+  # low-pass on eq. 1's altitude rate: the backward difference of the noisy altitude (0.1 m RMS
+  # at 10 Hz: 1.4 m/s RMS of rate) moved the elevator at 13 deg/s RMS, 5 with it (docs/closed-loop.md)
   h_derivative_filter_s: 1.0
 excitation:
   switch_probability: 0.2  # PRBS: mean hold 0.5 s
