@@ -59,5 +59,26 @@ TEST(OuterLoop, AltitudeIntegratorWaitsForTheCaptureWithinItsBand) {
   EXPECT_NEAR(theta_ref, -0.002 * 10.0 - 0.0001 * 10.0 * 0.1 * 100, 1e-12);
 }
 
+// The filter acts on eq. 1's D term only: a steady 2 m/s climb reaches it as 2 (1 − a^k) m/s
+// after k differences, a = exp(−dt/τ); eq. 2's D term sees its raw difference.
+TEST(OuterLoop, AltitudeRateLowPassActsOnEquationOnesDerivativeTermOnly) {
+  OuterLoopParams p = params();
+  p.kp_theta = p.ki_theta = 0.0;
+  p.kd_phi = -0.5;
+  p.h_derivative_filter_s = 1.0;
+  OuterLoop filtered(p);
+  p.h_derivative_filter_s = 0.0;
+  OuterLoop raw(p);
+  const double dt = 0.1, a = std::exp(-dt / 1.0);
+  for (int k = 0; k <= 10; ++k) {
+    const double h = 980.0 + 2.0 * dt * k, psi = 0.01 * k;
+    const OuterLoopCommand f = filtered.step(dt, h, 980.0, psi, 0.0, 0.0, 92.6);
+    const OuterLoopCommand r = raw.step(dt, h, 980.0, psi, 0.0, 0.0, 92.6);
+    // e = h − h_ref grows at 2 m/s: θ_ref is k_d · 2 (1 − a^k)
+    EXPECT_NEAR(f.theta_ref_rad, -0.01 * 2.0 * (1.0 - std::pow(a, k)), 1e-12) << k;
+    EXPECT_DOUBLE_EQ(f.phi_ref_rad, r.phi_ref_rad) << k;
+  }
+}
+
 }  // namespace
 }  // namespace b747::control
