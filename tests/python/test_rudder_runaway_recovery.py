@@ -2,7 +2,8 @@
 unanticipated no later than the paper's T = 23.2 s, the dead rudder isolated by the SPC's
 dead-input test and held (not banged between its stops), back on its roll reference within 40 s
 of the fault, the heading change within 5 deg by T = 200 s and the descent flown. Seed 8 of the eight
-reported in docs/results.md; the table there lists the seed (6) that does not descend."""
+reported in docs/results.md; and seed 6, the weakest in roll (6 deg RMS off its reference, a 23 deg
+bank), which climbed away before the altitude law's rate was low-passed and now descends too."""
 import sys
 import pathlib
 
@@ -48,3 +49,13 @@ class RudderRunawayRecovery(TempDirTest):
         self.assertLess(abs(psi[np.searchsorted(t, 200.0)] - 300.0), 5.0)
         self.assertLess(h[-1], 150.0)
         self.assertGreater(h.min(), 80.0)
+
+    def test_the_weakest_seed_still_flies_the_heading_change_and_the_descent(self):
+        log = self.dir / "rr6.h5"
+        fly(ROOT / "scenarios" / "rudder_runaway.yaml", log, "--seed", "6", timeout=300)
+        with h5py.File(log, "r") as f:
+            self.assertEqual(text(f.attrs["status"]), "completed")
+            t, psi, h = f["plant/time_s"][:], f["plant/psi_deg"][:], f["plant/h_m"][:]
+        self.assertLess(abs(psi[np.searchsorted(t, 200.0)] - 300.0), 5.0)
+        self.assertGreater(h[t > 200].min(), 90.0)
+        self.assertLess(abs(h[-1] - 100.0), 10.0)
