@@ -1,8 +1,10 @@
-"""Every scenario file shipped under scenarios/ (campaign files aside) is valid as it stands,
-and the baseline flights differ from the paper flights in their controller only."""
+"""Every scenario file shipped under scenarios/ is valid as it stands (a campaign file expands,
+every run of it validated), and the baseline flights differ from the paper flights in their
+controller only."""
 import os
 import pathlib
 import subprocess
+import tempfile
 import unittest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -16,6 +18,17 @@ class ShippedScenarios(unittest.TestCase):
             out = subprocess.run([os.environ["B747SIM"], "check", str(path)], capture_output=True, text=True,
                                  cwd=ROOT, timeout=60)
             self.assertEqual(out.returncode, 0, f"{path}: {out.stderr}")
+
+    def test_every_campaign_expands(self):
+        files = sorted((ROOT / "scenarios" / "campaigns").glob("*.yaml"))
+        self.assertGreaterEqual(len(files), 5)
+        with tempfile.TemporaryDirectory() as tmp:
+            for path in files:
+                manifest = pathlib.Path(tmp) / (path.stem + ".txt")
+                out = subprocess.run([os.environ["B747SIM"], "campaign", str(path), "-o", str(manifest)],
+                                     capture_output=True, text=True, cwd=ROOT, timeout=120)
+                self.assertEqual(out.returncode, 0, f"{path}: {out.stderr}")
+                self.assertGreater(len(manifest.read_text().splitlines()), 0, path)
 
     def test_baseline_flights_are_the_paper_flights_with_the_baseline(self):
         for name in ("nominal", "elevator_lock", "rudder_runaway"):
