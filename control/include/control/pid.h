@@ -1,10 +1,10 @@
 // One PID channel of the outer loop (paper eqs. 1-2): u = P e + I ∫e dt + D de/dt (+ feedforward),
-// de/dt the backward difference, optionally low-passed (first order, exact for a held input):
-// the difference of a noisy measurement is noise divided by the sample time.
 // with an output limit and anti-windup by conditional integration: the integrator stops while
 // the output is saturated and the error would drive it further into the limit, and, if an
 // integration band is set, while |e| exceeds it: a large transient (the capture of a new
 // altitude) then leaves the integrator to the steady error it exists for.
+// de/dt is the backward difference, optionally low-passed (first order, exact for a held
+// input): the difference of a noisy measurement is its noise divided by the sample time.
 #pragma once
 
 namespace b747::control {
