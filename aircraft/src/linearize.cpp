@@ -140,6 +140,7 @@ LinearModel linearize(const Model& m, const Data& d, const State& x0, const Comm
     lin.D.col(j) = col.tail(ny);  // the outputs do not read the commands
   }
   lin.max_step_disagreement = worst;
+  lin.operating_point = z0;
   lin.V_tas_mps = std::sqrt(x0[kU] * x0[kU] + x0[kV] * x0[kV] + x0[kW] * x0[kW]);
   for (const char* s : kRigidNames) lin.state_names.emplace_back(s);
   for (Control c : all_controls()) {

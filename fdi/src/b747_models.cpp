@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "aircraft/atmosphere.h"
 #include "aircraft/sensors.h"
 #include "fdi/discretize.h"
 #include "fdi/kalman_filter.h"
@@ -14,7 +15,7 @@ namespace {
 using aircraft::Control;
 
 // Linearisation state layout (aircraft/linearize.h): 12 rigid states, then the 30 servos.
-constexpr Eigen::Index kLinU = 0, kLinP = 3, kLinXNorth = 9, kLinYEast = 10;
+constexpr Eigen::Index kLinU = 0, kLinP = 3, kLinXNorth = 9, kLinYEast = 10, kLinH = 11;
 constexpr Eigen::Index kNumGustVelocities = 3, kNumGust = 6;  // u v w, then p q r
 
 Eigen::MatrixXd rows_cols(const Eigen::MatrixXd& m, const std::vector<Eigen::Index>& rows,
@@ -33,6 +34,37 @@ std::vector<Eigen::Index> all(Eigen::Index n) {
 }
 
 }  // namespace
+
+RigidState rigid_kinematics(const RigidState& z) {
+  const double u = z[0], v = z[1], w = z[2], p = z[3], q = z[4], r = z[5];
+  const double sphi = std::sin(z[6]), cphi = std::cos(z[6]), sth = std::sin(z[7]), cth = std::cos(z[7]);
+  const double g = aircraft::kGravity_mps2;
+  RigidState k;
+  k << r * v - q * w - g * sth,
+       p * w - r * u + g * sphi * cth,
+       q * u - p * v + g * cphi * cth,
+       0, 0, 0,
+       p + (q * sphi + r * cphi) * sth / cth,
+       q * cphi - r * sphi,
+       (q * sphi + r * cphi) / cth,
+       u * sth - (v * sphi + w * cphi) * cth;
+  return k;
+}
+
+RigidKinematics::RigidKinematics(const RigidState& z0) : z0_(z0), k0_(rigid_kinematics(z0)) {
+  for (Eigen::Index j = 0; j < 10; ++j) {
+    const double step = 1e-6 * std::max(1.0, std::abs(z0[j]));
+    RigidState plus = z0, minus = z0;
+    plus[j] += step;
+    minus[j] -= step;
+    J_.col(j) = (rigid_kinematics(plus) - rigid_kinematics(minus)) / (2 * step);
+  }
+}
+
+void RigidKinematics::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> r) const {
+  const RigidState dx = x.head<10>();
+  r = rigid_kinematics(z0_ + dx) - k0_ - J_ * dx;
+}
 
 std::vector<InputFault> b747_faults() {
   const auto n = static_cast<Eigen::Index>(aircraft::kNumControls);
@@ -180,6 +212,17 @@ ModelSet build_b747_model_set(const aircraft::Model& model, const aircraft::Data
   nominal.P0 = filtered_covariance(nominal.A, nominal.C, nominal.Q, nominal.R, doublings);
 
   ModelSet set = build_fault_model_set(nominal, b747_faults(), params.faults, params.sample_time_s);
+  if (params.exact_kinematics) {
+    // The remainder acts on the rigid rows as an acceleration (a rate) held over the sample.
+    constexpr Eigen::Index kRigid = 10;
+    Eigen::MatrixXd injection = Eigen::MatrixXd::Zero(na, kRigid);
+    injection.topRows(kRigid).setIdentity();
+    set.remainder_input = Eigen::MatrixXd::Zero(set.num_states(), kRigid);
+    set.remainder_input.topRows(na) = discretize_zoh(Ac, injection, params.sample_time_s).B;
+    RigidState z0;
+    for (Eigen::Index i = 0; i < kRigid; ++i) z0[i] = lin.operating_point[i < 9 ? i : kLinH];
+    set.remainder = std::make_shared<RigidKinematics>(z0);
+  }
   set.wrapped_outputs = {static_cast<Eigen::Index>(aircraft::index(aircraft::Output::psi))};
   set.validate();
   return set;

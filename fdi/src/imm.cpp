@@ -76,6 +76,8 @@ Imm::Imm(ModelSet set, const Eigen::MatrixXd& transition, double weight_floor)
   log_likelihoods_.resize(N);
   mixing_.resize(N, N);
   difference_.resize(n);
+  if (set_.remainder) remainder_.resize(set_.remainder->size());
+  known_.resize(n);
   reset();
 }
 
@@ -123,7 +125,13 @@ void Imm::step(const Eigen::Ref<const Eigen::VectorXd>& du,
   for (Eigen::Index j = 0; j < N; ++j) {
     KalmanFilter& f = filters_[static_cast<std::size_t>(j)];
     const LinearModel& model = set_.models[static_cast<std::size_t>(j)];
-    f.predict(model, du);
+    if (set_.remainder) {
+      set_.remainder->evaluate(f.x(), remainder_);
+      known_.noalias() = set_.remainder_input * remainder_;
+      f.predict(model, du, known_);
+    } else {
+      f.predict(model, du);
+    }
     f.update(model.C, set_.R, dy);
     nis_[j] = f.nis();
     log_likelihoods_[j] = f.log_likelihood();

@@ -61,6 +61,12 @@ void KalmanFilter::predict(const LinearModel& model, const Eigen::Ref<const Eige
   P_ += model.Q;
 }
 
+void KalmanFilter::predict(const LinearModel& model, const Eigen::Ref<const Eigen::VectorXd>& u,
+                           const Eigen::Ref<const Eigen::VectorXd>& known) {
+  predict(model, u);
+  x_ += known;
+}
+
 void KalmanFilter::update(const Eigen::MatrixXd& C, const Eigen::MatrixXd& R,
                           const Eigen::Ref<const Eigen::VectorXd>& y) {
   r_ = y;

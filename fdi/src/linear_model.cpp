@@ -33,6 +33,7 @@ void ModelSet::validate() const {
   require_size(P0, n, n, "P0");
   require(x0.allFinite() && u_op.allFinite() && y_op.allFinite(), "non-finite operating point");
   for (const Eigen::Index i : wrapped_outputs) require(i >= 0 && i < p, "wrapped output out of range");
+  if (remainder) require_size(remainder_input, n, remainder->size(), "remainder_input");
   for (const LinearModel& model : models) {
     const std::string name = "model '" + model.label + "' ";
     require_size(model.A, n, n, name + "A");

@@ -75,6 +75,7 @@ const B747ModelParams& model_params() {
     m.turbulence_std_mps = kTruthGustStd_mps;
     m.turbulence_correlation_time_s = kTruthGustCorrelation_s;
     m.turbulence_rate_std_radps = 0;
+    m.exact_kinematics = false;  // the harness's truth is the linearisation, kinematics included
     return m;
   }();
   return p;
@@ -312,6 +313,53 @@ TEST(B747Models, ReductionKeepsTheLowFrequencyResponse) {
   }
 }
 
+
+// The remainder's kinematics must be the plant's: in a steady descending right turn (bank about
+// 25 deg, flight path -3 deg) their Jacobian is the linearisation's wherever the plant's rows hold
+// kinematics alone (the attitude, heading and altitude rows; gravity in the side-force row), and
+// their value is the trim's own turn rate and sink rate. (The plant's u and w rows see gravity
+// through its alpha-dot solve too, 3-5 % more or less: rigid_kinematics leaves that out.)
+TEST(B747Models, RigidKinematicsAreThePlantsInATurn) {
+  aircraft::TrimSpec s;
+  s.h_m = 980.0;
+  s.V_tas_mps = 92.6;
+  s.heading_deg = 180.0;
+  s.flap_deg = 20.0;
+  s.turn_rate_deg_s = 2.8;
+  s.flight_path_deg = -3.0;
+  const aircraft::TrimResult turn = aircraft::trim(model(), aircraft::make_data(model()), s);
+  const aircraft::LinearModel lin = aircraft::linearize(model(), aircraft::make_data(model()), turn.x, turn.u);
+  auto lin_index = [](Eigen::Index i) { return i < 9 ? i : Eigen::Index{11}; };  // drop x_north, y_east
+  RigidState z0;
+  for (Eigen::Index i = 0; i < 10; ++i) z0[i] = lin.operating_point[lin_index(i)];
+  ASSERT_GT(z0[6], 20.0 * std::numbers::pi / 180);
+
+  const RigidState k0 = rigid_kinematics(z0);
+  EXPECT_NEAR(k0[6], 0.0, 1e-8);                                   // phi-dot
+  EXPECT_NEAR(k0[7], 0.0, 1e-8);                                   // theta-dot
+  EXPECT_NEAR(k0[8], 2.8 * std::numbers::pi / 180, 1e-8);          // psi-dot
+  EXPECT_NEAR(k0[9], 92.6 * std::sin(-3.0 * std::numbers::pi / 180), 1e-6);  // h-dot
+
+  const RigidKinematics remainder(z0);
+  const Eigen::Matrix<double, 10, 10>& J = remainder.jacobian();
+  for (Eigen::Index row = 0; row < 10; ++row) {
+    for (Eigen::Index col = 0; col < 10; ++col) {
+      const bool kinematic = row >= 6 || (row == 1 && (col == 6 || col == 7 || col == 8));
+      if (!kinematic) continue;
+      EXPECT_NEAR(J(row, col), lin.A(lin_index(row), lin_index(col)), 1e-6 * std::max(1.0, std::abs(J(row, col))))
+          << lin.state_names[static_cast<std::size_t>(lin_index(row))] << " by "
+          << lin.state_names[static_cast<std::size_t>(lin_index(col))];
+    }
+  }
+
+  // The remainder vanishes to first order: halving a deviation quarters it.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(12), r1(10), r2(10);
+  x.head(10) << 0.5, -0.4, 0.3, 0.01, -0.02, 0.015, 0.05, -0.03, 0.2, 3.0;
+  remainder.evaluate(x, r1);
+  remainder.evaluate(0.5 * x, r2);
+  EXPECT_GT(r1.norm(), 1e-6);
+  EXPECT_NEAR(r2.norm() / r1.norm(), 0.25, 0.02);
+}
 
 TEST(B747Models, ConfigLoads) {
   const FdiConfig& c = fdi_config();

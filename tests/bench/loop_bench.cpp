@@ -41,6 +41,7 @@ void BM_TickLoopOverhead(benchmark::State& state) {
     g.velocity_b_mps = {std::sin(a), std::cos(1.3 * a), std::sin(0.7 * a)};
     return g;
   };
+  IntegratorStats stats;
   for (auto _ : state) {
     Decay sys;
     sys.gust.hold(0.0, sample(0));
@@ -68,7 +69,10 @@ void BM_TickLoopOverhead(benchmark::State& state) {
     });
     loop.run(*integrator, ticks, nullptr);
     benchmark::DoNotOptimize(sink);
+    stats = integrator->stats();
   }
+  state.counters["steps_per_tick"] = static_cast<double>(stats.steps) / static_cast<double>(ticks);
+  state.counters["rhs_per_tick"] = static_cast<double>(stats.rhs_evaluations) / static_cast<double>(ticks);
   state.SetItemsProcessed(state.iterations() * ticks);
   state.counters["ns_per_tick"] = benchmark::Counter(
       static_cast<double>(state.iterations() * ticks), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

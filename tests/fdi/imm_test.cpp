@@ -89,5 +89,41 @@ TEST(Imm, RejectsNonStochasticTransitionsAndBadFloors) {
   EXPECT_THROW(Imm(set, fault_transition_matrix(2, 1e-3, 1e-3, 0), 1e-3), std::invalid_argument);
 }
 
+// r(x) = (x0², x0·x1): second order, as a KnownRemainder must be.
+class Quadratic final : public KnownRemainder {
+ public:
+  Eigen::Index size() const override { return 2; }
+  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> r) const override {
+    r << x[0] * x[0], x[0] * x[1];
+  }
+};
+
+TEST(Imm, PredictsWithTheKnownRemainderAtEachFiltersEstimate) {
+  const NominalModel plant = testing::random_plant(4, 2, 3, 9);
+  ModelSet set = three_models(plant);
+  set.models.resize(1);  // one model: mixing leaves the estimate where it is
+  set.x0 = Eigen::VectorXd::LinSpaced(4, 0.5, 2.0);
+  set.remainder = std::make_shared<Quadratic>();
+  set.remainder_input = Eigen::MatrixXd::Random(4, 2);
+  const Eigen::Vector2d u(0.3, -0.2);
+  Eigen::VectorXd r(2);
+  Quadratic().evaluate(set.x0, r);
+  const LinearModel& model = set.models[0];
+  const Eigen::VectorXd predicted = model.A * set.x0 + model.B * u + set.remainder_input * r;
+
+  Imm with(set, Eigen::MatrixXd::Ones(1, 1), 1e-3);
+  with.step(u, model.C * predicted);
+  EXPECT_LT(with.filter(0).innovation().norm(), 1e-12 * predicted.norm());
+
+  set.remainder = nullptr;
+  Imm without(set, Eigen::MatrixXd::Ones(1, 1), 1e-3);
+  without.step(u, model.C * predicted);
+  EXPECT_GT(without.filter(0).innovation().norm(), 0.1 * (model.C * set.remainder_input * r).norm());
+
+  set.remainder = std::make_shared<Quadratic>();
+  set.remainder_input = Eigen::MatrixXd::Zero(3, 2);
+  EXPECT_THROW(set.validate(), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace b747::fdi

@@ -1,5 +1,6 @@
 """The classifier in the nonlinear flight (app/include/app/fault_monitor.h), flown under the
-baseline autopilot so the result does not depend on the SPC's tuning: no declaration over the
+baseline autopilot so the result does not depend on the SPC's tuning (the roll-in test flies
+the SPC too): no declaration over the
 whole paper trajectory (heading change, descent) in light and moderate turbulence and none; the paper's elevator lock
 classified as the elevator fault by T = 28 s; the rudder runaway declared unanticipated by
 T = 23.2 s (the paper's times, Sec. V). Fixed seeds; the many-seed figures are in docs/fdi.md."""
@@ -17,10 +18,10 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from b747sim_testing import ROOT, text  # noqa: E402
 
 
-def fly(tmp, scenario, *args):
+def fly(tmp, scenario, *args, controller="baseline"):
     log = pathlib.Path(tmp) / (scenario + ".h5")
     out = subprocess.run([os.environ["B747SIM"], str(ROOT / "scenarios" / (scenario + ".yaml")),
-                          "--set", "controller.kind=baseline", "-o", str(log), "-q", *args],
+                          "--set", "controller.kind=" + controller, "-o", str(log), "-q", *args],
                          capture_output=True, text=True, cwd=ROOT, timeout=300)
     return out, log
 
@@ -59,6 +60,16 @@ class ClassifierInFlight(unittest.TestCase):
                 heights = np.unique(f["fdi/operating_point/h_m"][:])
             self.assertGreater(banks.max(), 15.0)
             self.assertLess(heights.min(), 500.0)  # rebuilt in the descent, 200 m steps
+
+    def test_the_roll_in_to_the_heading_change_is_explained(self):
+        # The two light-turbulence seeds of scenarios/campaigns/paper_200.yaml that were declared
+        # unanticipated in the roll-in (108 and 113 s) while the bank linearised the kinematics;
+        # 652464 was the baseline campaign's only false alarm too (112 s).
+        for seed, controller in (("946593", "spc"), ("652464", "spc"), ("652464", "baseline")):
+            out, log = fly(self.tmp.name, "nominal", "--seed", seed, controller=controller)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            first, _ = declarations(log)
+            self.assertIsNone(first, f"seed {seed}, {controller}: {first}")
 
     def test_moderate_and_no_turbulence_raise_no_declaration_either(self):
         # the bank's gust model follows the scenario's intensity (never below light's)

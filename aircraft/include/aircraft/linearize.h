@@ -19,6 +19,7 @@ inline constexpr std::size_t kNumLinearStates = kNumRigidStates + kNumControls;
 struct LinearModel {
   Eigen::MatrixXd A, B, C, D;
   std::vector<std::string> state_names, input_names, output_names;
+  Eigen::VectorXd operating_point;  // the state above at which A, B, C, D were taken
   double V_tas_mps = 0;            // of the operating point, to scale velocity perturbations
   double max_step_disagreement = 0;  // largest |J(h) - J(h/2)| relative to the column norm
 };

@@ -36,6 +36,9 @@ struct B747ModelParams {
   // Added to the sensor noise, SI, in Output order: what the linear model cannot explain of the
   // nonlinear plant (and the residualised servo lag).
   std::array<double, aircraft::kNumOutputs> output_model_error_std{};
+  // Carry the rigid-body kinematics and gravity exactly (RigidKinematics below) instead of
+  // linearised: the bank then explains a roll-in away from the bank it was built at.
+  bool exact_kinematics = false;
   FaultModelParams faults;
 
   template <class V>
@@ -49,6 +52,7 @@ struct B747ModelParams {
     v.field("turbulence_rate_correlation_time_s", turbulence_rate_correlation_time_s, 1e-3, 100.0);
     v.field("sensor_noise_scale", sensor_noise_scale, 1e-6, 1e6);
     v.field("output_model_error_std", output_model_error_std);
+    v.optional("exact_kinematics", exact_kinematics);
     v.field("faults", faults);
   }
 };
@@ -63,6 +67,28 @@ struct ReducedModel {
 };
 ReducedModel reduce(const aircraft::Model& model, const aircraft::LinearModel& lin,
                     const B747ModelParams& params);
+
+// What the 747's equations of motion hold besides the aerodynamic and propulsive loads and the
+// inertia coupling of the moments, for the reduced rigid state z = u v w p q r phi theta psi h
+// (absolute, body axes, velocity over ground): the Coriolis and gravity accelerations, the
+// Euler-angle kinematics and the altitude rate. Rows p q r are zero. (The plant's u and w rows
+// also pass gravity through its alpha-dot lift; that 3-5 % is left to the linear model.)
+using RigidState = Eigen::Matrix<double, 10, 1>;
+RigidState rigid_kinematics(const RigidState& z);
+
+// The remainder of rigid_kinematics about an operating point z0: r(x) = k(z0 + x) − k(z0) − J x,
+// J its Jacobian at z0 (central differences), x the deviation in the bank's leading states.
+class RigidKinematics final : public KnownRemainder {
+ public:
+  explicit RigidKinematics(const RigidState& z0);
+  Eigen::Index size() const override { return 10; }
+  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> r) const override;
+  const Eigen::Matrix<double, 10, 10>& jacobian() const { return J_; }
+
+ private:
+  RigidState z0_, k0_;
+  Eigen::Matrix<double, 10, 10> J_;
+};
 
 // Trims nothing: takes the trim the app flies from, linearises the plant there and builds the
 // set. Throws std::invalid_argument for an unknown held control or an ill-posed reduction.

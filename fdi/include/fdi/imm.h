@@ -53,7 +53,7 @@ class Imm {
   Eigen::MatrixXd mixing_;  // mixing_(i, j) = μ_{i|j}
   std::vector<Eigen::VectorXd> mixed_x_;
   std::vector<Eigen::MatrixXd> mixed_P_;
-  Eigen::VectorXd difference_;
+  Eigen::VectorXd difference_, remainder_, known_;
 };
 
 }  // namespace b747::fdi

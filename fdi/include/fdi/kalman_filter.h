@@ -23,6 +23,9 @@ class KalmanFilter {
   void set(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::MatrixXd>& P);
   // x⁻ = A x + B u, P⁻ = A P A' + Q.
   void predict(const LinearModel& model, const Eigen::Ref<const Eigen::VectorXd>& u);
+  // The same with a known increment of the state: x⁻ = A x + B u + known.
+  void predict(const LinearModel& model, const Eigen::Ref<const Eigen::VectorXd>& u,
+               const Eigen::Ref<const Eigen::VectorXd>& known);
   // Measurement update in the Joseph form, multiplied out: like the Joseph form, first-order
   // insensitive to the gain's rounding, and P kept symmetric. It cancels terms of the size of P,
   // so in a tiny-noise sensor's direction the posterior variance is good to ~1e-3 of R there.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,20 @@ struct FaultParameter {
   Eigen::Index state = 0;
   double scale = 1;
   double offset = 0;
+};
+
+// Dynamics known exactly as a function of the state that the linear models carry only to first
+// order about their operating point. Its remainder r(x), the function minus its first-order
+// Taylor expansion (r(0) = 0, ∂r/∂x(0) = 0), enters every model as a known input,
+// x⁺ = A x + B u + E r(x), taken at each filter's estimate: an extended Kalman filter's mean
+// prediction, while the covariance keeps A (e.g. the rigid-body kinematics of a 25° roll-in
+// about a wings-level operating point).
+class KnownRemainder {
+ public:
+  virtual ~KnownRemainder() = default;
+  virtual Eigen::Index size() const = 0;
+  // r(x) of the deviation x from the operating point; no allocation.
+  virtual void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> r) const = 0;
 };
 
 // One hypothesis. w ~ N(0, Q); the models of a set share the sensor noise v ~ N(0, R).
@@ -37,6 +52,9 @@ struct ModelSet {
   // Angle outputs whose deviation is taken the short way round, in (−π, π] (a heading of
   // 180 deg measured as −179 deg is a deviation of 1 deg).
   std::vector<Eigen::Index> wrapped_outputs;
+  // Optional: the known remainder and its discrete input matrix E (n x remainder->size()).
+  std::shared_ptr<const KnownRemainder> remainder;
+  Eigen::MatrixXd remainder_input;
 
   Eigen::Index num_states() const { return x0.size(); }
   Eigen::Index num_inputs() const { return u_op.size(); }
