@@ -21,7 +21,6 @@ namespace {
 struct RhsContext {
   OdeSystem* system = nullptr;
   int last_flag = 0;
-  N_Vector constant_weights = nullptr;  // 1/atol when relative_tol is 0 (constant_error_weights)
 };
 
 }  // namespace
@@ -31,7 +30,6 @@ struct CvodeIntegrator::Sundials {
   SUNContext context = nullptr;
   N_Vector x = nullptr;
   N_Vector abstol = nullptr;
-  N_Vector weights = nullptr;
   void* cvode = nullptr;
   SUNMatrix jacobian = nullptr;
   SUNLinearSolver linear_solver = nullptr;
@@ -43,7 +41,6 @@ struct CvodeIntegrator::Sundials {
     if (nonlinear_solver) SUNNonlinSolFree(nonlinear_solver);
     if (jacobian) SUNMatDestroy(jacobian);
     if (abstol) N_VDestroy(abstol);
-    if (weights) N_VDestroy(weights);
     if (x) N_VDestroy(x);
     if (context) SUNContext_Free(&context);
   }
@@ -56,13 +53,6 @@ int rhs_trampoline(sunrealtype t, N_Vector x, N_Vector xdot, void* user_data) {
   auto* context = static_cast<RhsContext*>(user_data);
   context->last_flag = context->system->derivatives(t, N_VGetArrayPointer(x), N_VGetArrayPointer(xdot));
   return context->last_flag;
-}
-
-// With no relative tolerance CVODE's error weights 1/(0·|x| + atol) are the same every step, yet
-// CVODE would recompute them with four vector operations per step; these are its bits, once.
-int constant_error_weights(N_Vector, N_Vector weights, void* user_data) {
-  N_VScale(1.0, static_cast<RhsContext*>(user_data)->constant_weights, weights);
-  return 0;
 }
 
 // The weighted RMS norm, which CVODE takes several times per step (error test, convergence test,
@@ -129,7 +119,6 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& se
   // CVODE clones every vector it needs from this one, operations table included
   s_->x->ops->nvwsqrsumlocal = weighted_square_sum;
   s_->x->ops->nvwrmsnorm = weighted_rms_norm;
-  N_VEnableFusedOps_Serial(s_->x, SUNTRUE);
   std::memcpy(N_VGetArrayPointer(s_->x), x0, sizeof(double) * static_cast<std::size_t>(n_));
 
   if (settings.method != IntegrationMethod::bdf && settings.method != IntegrationMethod::adams)
@@ -140,13 +129,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& se
   check(CVodeInit(s_->cvode, rhs_trampoline, t0_s, s_->x), "CVodeInit", t0_s);
   s_->rhs.system = &system_;
   check(CVodeSetUserData(s_->cvode, &s_->rhs), "CVodeSetUserData", t0_s);
-  if (settings.relative_tol == 0.0) {
-    s_->weights = check_ptr(N_VNew_Serial(n_, s_->context), "the error weights");
-    double* w = N_VGetArrayPointer(s_->weights);
-    for (int i = 0; i < n_; ++i) w[i] = 1.0 / (absolute_tols.empty() ? settings.absolute_tol : absolute_tols[i]);
-    s_->rhs.constant_weights = s_->weights;
-    check(CVodeWFtolerances(s_->cvode, constant_error_weights), "CVodeWFtolerances", t0_s);
-  } else if (absolute_tols.empty()) {
+  if (absolute_tols.empty()) {
     check(CVodeSStolerances(s_->cvode, settings.relative_tol, settings.absolute_tol),
           "CVodeSStolerances", t0_s);
   } else {
