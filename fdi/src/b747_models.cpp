@@ -35,15 +35,17 @@ std::vector<Eigen::Index> all(Eigen::Index n) {
 
 }  // namespace
 
-RigidState rigid_kinematics(const RigidState& z) {
+RigidState rigid_kinematics(const RigidState& z, const aircraft::MassProperties& mass) {
   const double u = z[0], v = z[1], w = z[2], p = z[3], q = z[4], r = z[5];
   const double sphi = std::sin(z[6]), cphi = std::cos(z[6]), sth = std::sin(z[7]), cth = std::cos(z[7]);
   const double g = aircraft::kGravity_mps2;
+  const Eigen::Vector3d omega(p, q, r);
+  const Eigen::Vector3d gyroscopic = -mass.inverse_inertia_kgm2 * omega.cross(mass.inertia_kgm2 * omega);
   RigidState k;
   k << r * v - q * w - g * sth,
        p * w - r * u + g * sphi * cth,
        q * u - p * v + g * cphi * cth,
-       0, 0, 0,
+       gyroscopic,
        p + (q * sphi + r * cphi) * sth / cth,
        q * cphi - r * sphi,
        (q * sphi + r * cphi) / cth,
@@ -51,19 +53,20 @@ RigidState rigid_kinematics(const RigidState& z) {
   return k;
 }
 
-RigidKinematics::RigidKinematics(const RigidState& z0) : z0_(z0), k0_(rigid_kinematics(z0)) {
+RigidKinematics::RigidKinematics(const RigidState& z0, const aircraft::MassProperties& mass)
+    : mass_(mass), z0_(z0), k0_(rigid_kinematics(z0, mass)) {
   for (Eigen::Index j = 0; j < 10; ++j) {
     const double step = 1e-6 * std::max(1.0, std::abs(z0[j]));
     RigidState plus = z0, minus = z0;
     plus[j] += step;
     minus[j] -= step;
-    J_.col(j) = (rigid_kinematics(plus) - rigid_kinematics(minus)) / (2 * step);
+    J_.col(j) = (rigid_kinematics(plus, mass) - rigid_kinematics(minus, mass)) / (2 * step);
   }
 }
 
 void RigidKinematics::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> r) const {
   const RigidState dx = x.head<10>();
-  r = rigid_kinematics(z0_ + dx) - k0_ - J_ * dx;
+  r = rigid_kinematics(z0_ + dx, mass_) - k0_ - J_ * dx;
 }
 
 std::vector<InputFault> b747_faults() {
@@ -221,7 +224,7 @@ ModelSet build_b747_model_set(const aircraft::Model& model, const aircraft::Data
     set.remainder_input.topRows(na) = discretize_zoh(Ac, injection, params.sample_time_s).B;
     RigidState z0;
     for (Eigen::Index i = 0; i < kRigid; ++i) z0[i] = lin.operating_point[i < 9 ? i : kLinH];
-    set.remainder = std::make_shared<RigidKinematics>(z0);
+    set.remainder = std::make_shared<RigidKinematics>(z0, data.mass);
   }
   set.wrapped_outputs = {static_cast<Eigen::Index>(aircraft::index(aircraft::Output::psi))};
   set.validate();

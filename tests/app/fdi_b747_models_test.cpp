@@ -15,6 +15,8 @@
 
 #include "aircraft/aircraft_params.h"
 #include "aircraft/linearize.h"
+#include "aircraft/rigid_body.h"
+#include "aircraft/state.h"
 #include "aircraft/sensors.h"
 #include "aircraft/trim.h"
 #include "../fdi/linear_test_systems.h"
@@ -314,11 +316,10 @@ TEST(B747Models, ReductionKeepsTheLowFrequencyResponse) {
 }
 
 
-// The remainder's kinematics must be the plant's: in a steady descending right turn (bank about
-// 25 deg, flight path -3 deg) their Jacobian is the linearisation's wherever the plant's rows hold
-// kinematics alone (the attitude, heading and altitude rows; gravity in the side-force row), and
-// their value is the trim's own turn rate and sink rate. (The plant's u and w rows see gravity
-// through its alpha-dot solve too, 3-5 % more or less: rigid_kinematics leaves that out.)
+// The remainder's kinematics must be the plant's. In a steady descending right turn (bank about
+// 25 deg, flight path -3 deg): with no aerodynamic or propulsive load, the plant's own rigid-body
+// equations give the same velocity, rate and altitude derivatives; the Euler-angle rows agree with
+// the plant's linearisation (they hold kinematics alone there) and give the trim's turn rate.
 TEST(B747Models, RigidKinematicsAreThePlantsInATurn) {
   aircraft::TrimSpec s;
   s.h_m = 980.0;
@@ -327,25 +328,31 @@ TEST(B747Models, RigidKinematicsAreThePlantsInATurn) {
   s.flap_deg = 20.0;
   s.turn_rate_deg_s = 2.8;
   s.flight_path_deg = -3.0;
-  const aircraft::TrimResult turn = aircraft::trim(model(), aircraft::make_data(model()), s);
-  const aircraft::LinearModel lin = aircraft::linearize(model(), aircraft::make_data(model()), turn.x, turn.u);
+  const aircraft::Data data = aircraft::make_data(model());
+  const aircraft::TrimResult turn = aircraft::trim(model(), data, s);
+  const aircraft::LinearModel lin = aircraft::linearize(model(), data, turn.x, turn.u);
   auto lin_index = [](Eigen::Index i) { return i < 9 ? i : Eigen::Index{11}; };  // drop x_north, y_east
   RigidState z0;
   for (Eigen::Index i = 0; i < 10; ++i) z0[i] = lin.operating_point[lin_index(i)];
   ASSERT_GT(z0[6], 20.0 * std::numbers::pi / 180);
 
-  const RigidState k0 = rigid_kinematics(z0);
+  const RigidState k0 = rigid_kinematics(z0, data.mass);
+  aircraft::State xdot{};
+  aircraft::rigid_body_derivatives(data.mass, turn.x.data(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                   xdot.data());
+  const double plant[] = {xdot[aircraft::kU], xdot[aircraft::kV], xdot[aircraft::kW],
+                          xdot[aircraft::kP], xdot[aircraft::kQ], xdot[aircraft::kR]};
+  for (Eigen::Index i = 0; i < 6; ++i) EXPECT_NEAR(k0[i], plant[i], 1e-12 * std::max(1.0, std::abs(plant[i]))) << i;
+  EXPECT_NEAR(k0[9], -xdot[aircraft::kZDown], 1e-10);
   EXPECT_NEAR(k0[6], 0.0, 1e-8);                                   // phi-dot
   EXPECT_NEAR(k0[7], 0.0, 1e-8);                                   // theta-dot
   EXPECT_NEAR(k0[8], 2.8 * std::numbers::pi / 180, 1e-8);          // psi-dot
   EXPECT_NEAR(k0[9], 92.6 * std::sin(-3.0 * std::numbers::pi / 180), 1e-6);  // h-dot
 
-  const RigidKinematics remainder(z0);
+  const RigidKinematics remainder(z0, data.mass);
   const Eigen::Matrix<double, 10, 10>& J = remainder.jacobian();
-  for (Eigen::Index row = 0; row < 10; ++row) {
+  for (Eigen::Index row = 6; row < 10; ++row) {
     for (Eigen::Index col = 0; col < 10; ++col) {
-      const bool kinematic = row >= 6 || (row == 1 && (col == 6 || col == 7 || col == 8));
-      if (!kinematic) continue;
       EXPECT_NEAR(J(row, col), lin.A(lin_index(row), lin_index(col)), 1e-6 * std::max(1.0, std::abs(J(row, col))))
           << lin.state_names[static_cast<std::size_t>(lin_index(row))] << " by "
           << lin.state_names[static_cast<std::size_t>(lin_index(col))];

@@ -2,12 +2,15 @@
 // elevator lock + stabilizer runaway + aileron lock (4 more states: the stuck positions and the
 // runaway rate) on a base model of 12 states (longitudinal + lateral), 17 (the first 747
 // binding: 10 rigid, 4 engines, 3 gust states) or 20 (the binding now: 6 gust states, rotary
-// gusts included), with 4, 8 or all 30 inputs.
+// gusts included), with 4, 8 or all 30 inputs; the last also with the rigid-body kinematics
+// carried exactly (fdi/b747_models.h, RigidKinematics), as config/fdi.yaml flies it.
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <vector>
 
 #include "../fdi/linear_test_systems.h"
+#include "fdi/b747_models.h"
 #include "fdi/classifier.h"
 
 namespace b747::fdi {
@@ -45,7 +48,19 @@ void ClassifierStep(benchmark::State& state) {
   fp.lock_walk_std_per_sqrt_s = 1e-4;
   fp.runaway_rate_std_per_s = 0.01;
   fp.runaway_rate_walk_std_per_s_sqrt_s = 1e-3;
-  Classifier classifier(build_fault_model_set(plant, faults, fp, testing::kDt), bench_params());
+  ModelSet set = build_fault_model_set(plant, faults, fp, testing::kDt);
+  if (state.range(2) != 0) {
+    RigidState z0;
+    z0 << 92.3, 0, 7.4, 0, 0, 0, 0, 0.08, 3.14, 980;  // the paper's condition
+    aircraft::MassProperties mass;
+    mass.mass_kg = 2.9e5;
+    mass.inertia_kgm2 = Eigen::Vector3d(1.8e7, 4.1e7, 5.7e7).asDiagonal();
+    mass.inverse_inertia_kgm2 = mass.inertia_kgm2.inverse();
+    set.remainder = std::make_shared<RigidKinematics>(z0, mass);
+    // the cost, not the effect: the random plant's states are no aircraft's
+    set.remainder_input = Eigen::MatrixXd::Zero(set.num_states(), 10);
+  }
+  Classifier classifier(std::move(set), bench_params());
 
   testing::PlantSimulator simulator(plant, 4);
   testing::StepExcitation excitation(num_inputs, 5);
@@ -67,11 +82,13 @@ void ClassifierStep(benchmark::State& state) {
   state.counters["models"] = static_cast<double>(classifier.imm().num_models());
 }
 BENCHMARK(ClassifierStep)
-    ->Args({12, 4})
-    ->Args({12, 8})
-    ->Args({12, 30})
-    ->Args({17, 30})
-    ->Args({20, 30})
+    ->ArgNames({"base_states", "inputs", "exact_kinematics"})
+    ->Args({12, 4, 0})
+    ->Args({12, 8, 0})
+    ->Args({12, 30, 0})
+    ->Args({17, 30, 0})
+    ->Args({20, 30, 0})
+    ->Args({20, 30, 1})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

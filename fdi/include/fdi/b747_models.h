@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "aircraft/linearize.h"
+#include "aircraft/mass_properties.h"
 #include "aircraft/model.h"
 #include "aircraft/outputs.h"
 #include "aircraft/plant.h"
@@ -68,24 +69,25 @@ struct ReducedModel {
 ReducedModel reduce(const aircraft::Model& model, const aircraft::LinearModel& lin,
                     const B747ModelParams& params);
 
-// What the 747's equations of motion hold besides the aerodynamic and propulsive loads and the
-// inertia coupling of the moments, for the reduced rigid state z = u v w p q r phi theta psi h
-// (absolute, body axes, velocity over ground): the Coriolis and gravity accelerations, the
-// Euler-angle kinematics and the altitude rate. Rows p q r are zero. (The plant's u and w rows
-// also pass gravity through its alpha-dot lift; that 3-5 % is left to the linear model.)
+// What the 747's equations of motion hold besides the aerodynamic and propulsive loads, for the
+// reduced rigid state z = u v w p q r phi theta psi h (absolute, body axes, velocity over
+// ground): the Coriolis and gravity accelerations, the gyroscopic coupling −I⁻¹(ω × Iω), the
+// Euler-angle kinematics and the altitude rate. (The plant's u and w rows also pass gravity
+// through its alpha-dot lift; that 3-5 % is left to the linear model.)
 using RigidState = Eigen::Matrix<double, 10, 1>;
-RigidState rigid_kinematics(const RigidState& z);
+RigidState rigid_kinematics(const RigidState& z, const aircraft::MassProperties& mass);
 
 // The remainder of rigid_kinematics about an operating point z0: r(x) = k(z0 + x) − k(z0) − J x,
 // J its Jacobian at z0 (central differences), x the deviation in the bank's leading states.
 class RigidKinematics final : public KnownRemainder {
  public:
-  explicit RigidKinematics(const RigidState& z0);
+  RigidKinematics(const RigidState& z0, const aircraft::MassProperties& mass);
   Eigen::Index size() const override { return 10; }
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> r) const override;
   const Eigen::Matrix<double, 10, 10>& jacobian() const { return J_; }
 
  private:
+  aircraft::MassProperties mass_;
   RigidState z0_, k0_;
   Eigen::Matrix<double, 10, 10> J_;
 };
