@@ -27,11 +27,12 @@ class Decay : public OdeSystem {
 // range(0): how the per-tick signal acts between ticks. 1 = held, a jump (and a restart) every
 // tick, as the run's turbulence was before it was made continuous; 10 = ramped linearly to the
 // next sample (GustRamp, as the run does now), so the integrator restarts only at the 10 Hz
-// command changes. Stepping across a jump without a restart is not an option: CVODE's error
+// command changes; 0 = ramped with the command held, so it never restarts (what the ramp's
+// kinks alone cost). Stepping across a jump without a restart is not an option: CVODE's error
 // test fails repeatedly at the jump (CV_ERR_FAILURE).
 // range(1): the method, 0 = CVODE BDF, 1 = CVODE Adams, 2 = Dormand–Prince 5(4).
 void BM_TickLoopOverhead(benchmark::State& state) {
-  const bool held = state.range(0) == 1;
+  const bool held = state.range(0) == 1, commands_change = state.range(0) != 0;
   constexpr IntegrationMethod kMethods[] = {IntegrationMethod::bdf, IntegrationMethod::adams,
                                             IntegrationMethod::dopri5};
   const std::int64_t ticks = 30000;  // the 300 s paper flight
@@ -56,6 +57,7 @@ void BM_TickLoopOverhead(benchmark::State& state) {
     double sink = 0.0;
     loop.add_stage("sensors", 1, [&](const Tick& t) { sink += t.x[0]; });
     loop.add_stage("commands", 10, [&](const Tick& t) {
+      if (!commands_change) return;
       sys.u = (t.k / 10) % 2 == 0 ? 1.0 : -1.0;
       loop.mark_discontinuity();
     });
@@ -79,7 +81,7 @@ void BM_TickLoopOverhead(benchmark::State& state) {
 }
 BENCHMARK(BM_TickLoopOverhead)
     ->ArgNames({"restart_every", "method"})
-    ->ArgsProduct({{1, 10}, {0, 1, 2}})
+    ->ArgsProduct({{1, 10, 0}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
