@@ -20,6 +20,7 @@
 #include "app/baseline_flight.h"
 #include "app/config_reader.h"
 #include "app/references.h"
+#include "paper_condition.h"
 
 namespace b747::app {
 namespace {
@@ -44,12 +45,7 @@ const control::BaselineParams& gains() {
 
 // The paper's initial condition: 980 m, 92.6 m/s, heading 180 deg, flaps 20 (scenarios/*.yaml).
 aircraft::TrimResult paper_trim(const aircraft::Data& data) {
-  aircraft::TrimSpec spec;
-  spec.h_m = 980;
-  spec.V_tas_mps = 92.6;
-  spec.heading_deg = 180;
-  spec.flap_deg = 20;
-  return aircraft::trim(model(), data, spec);
+  return aircraft::trim(model(), data, test::paper_condition());
 }
 
 struct Sample {

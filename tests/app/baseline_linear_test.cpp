@@ -20,6 +20,7 @@
 #include "aircraft/trim.h"
 #include "app/baseline_flight.h"
 #include "app/config_reader.h"
+#include "paper_condition.h"
 
 namespace b747::app {
 namespace {
@@ -54,13 +55,8 @@ const Plant& plant() {
                                                               "/config/b747_100_200.yaml");
     const aircraft::Model model = aircraft::build_model(params);
     const aircraft::Data data = aircraft::make_data(model);
-    aircraft::TrimSpec spec;
-    spec.h_m = 980;
-    spec.V_tas_mps = 92.6;
-    spec.heading_deg = 180;
-    spec.flap_deg = 20;
     Plant out;
-    out.trim = aircraft::trim(model, data, spec);
+    out.trim = aircraft::trim(model, data, test::paper_condition());
     out.y0 = aircraft::true_outputs(aircraft::observe(model, data, out.trim.x.data()));
     const aircraft::LinearModel lin = aircraft::linearize(model, data, out.trim.x, out.trim.u);
     // zero-order hold: exp([A B; 0 0] T) = [Phi Gamma; 0 I]

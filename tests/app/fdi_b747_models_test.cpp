@@ -21,6 +21,7 @@
 #include "aircraft/trim.h"
 #include "../fdi/linear_test_systems.h"
 #include "app/config_reader.h"
+#include "paper_condition.h"
 #include "fdi/b747_models.h"
 #include "fdi/classifier.h"
 #include "fdi/discretize.h"
@@ -42,14 +43,7 @@ const aircraft::Model& model() {
 }
 
 const aircraft::TrimResult& paper_trim() {
-  static const aircraft::TrimResult t = [] {
-    aircraft::TrimSpec s;
-    s.h_m = 980.0;
-    s.V_tas_mps = 92.6;
-    s.heading_deg = 180.0;
-    s.flap_deg = 20.0;
-    return aircraft::trim(model(), aircraft::make_data(model()), s);
-  }();
+  static const aircraft::TrimResult t = aircraft::trim(model(), aircraft::make_data(model()), test::paper_condition());
   return t;
 }
 
@@ -321,11 +315,7 @@ TEST(B747Models, ReductionKeepsTheLowFrequencyResponse) {
 // equations give the same velocity, rate and altitude derivatives; the Euler-angle rows agree with
 // the plant's linearisation (they hold kinematics alone there) and give the trim's turn rate.
 TEST(B747Models, RigidKinematicsAreThePlantsInATurn) {
-  aircraft::TrimSpec s;
-  s.h_m = 980.0;
-  s.V_tas_mps = 92.6;
-  s.heading_deg = 180.0;
-  s.flap_deg = 20.0;
+  aircraft::TrimSpec s = test::paper_condition();
   s.turn_rate_deg_s = 2.8;
   s.flight_path_deg = -3.0;
   const aircraft::Data data = aircraft::make_data(model());

@@ -29,6 +29,7 @@
 #include "app/fgfs_live.h"
 #include "app/fgfs_pacer.h"
 #include "app/fgfs_udp.h"
+#include "paper_condition.h"
 
 namespace b747::app::fgfs {
 namespace {
@@ -330,11 +331,8 @@ TEST(FrameBuilder, AccelerationIsTheDifferencedVelocityMinusGravityInBodyAxes) {
 }
 
 TEST(LiveOutput, StreamsTheTrimmedAircraftAsFlightGearSeesIt) {
-  aircraft::TrimSpec spec;
-  spec.h_m = 980.0;
-  spec.V_tas_mps = 92.6;
+  aircraft::TrimSpec spec = test::paper_condition();
   spec.heading_deg = 270.0;
-  spec.flap_deg = 20.0;
   const aircraft::Data data = aircraft::make_data(model());
   const aircraft::TrimResult trimmed = aircraft::trim(model(), data, spec);
   aircraft::State x = trimmed.x;

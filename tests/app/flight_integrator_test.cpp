@@ -16,6 +16,7 @@
 #include "aircraft/sensors.h"
 #include "app/config_reader.h"
 #include "app/scenario.h"
+#include "paper_condition.h"
 
 namespace b747::app {
 namespace {
@@ -42,10 +43,7 @@ IntegratorSettings scalar_tolerances(IntegrationMethod method, double relative_t
 Trace fly(const IntegratorSettings& integrator) {
   FlightSetup setup;
   setup.model = &model();
-  setup.initial.h_m = 980;
-  setup.initial.V_tas_mps = 92.6;
-  setup.initial.heading_deg = 180;
-  setup.initial.flap_deg = 20;
+  setup.initial = test::paper_condition();
   setup.turbulence.intensity = aircraft::TurbulenceIntensity::light;
   setup.integrator = integrator;
   setup.seed = 1;

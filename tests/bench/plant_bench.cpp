@@ -17,6 +17,7 @@
 #include "app/config_writer.h"
 #include "app/integrator.h"
 #include "app/run.h"
+#include "paper_condition.h"
 
 // Every heap allocation of this executable is counted: the derivatives must make none.
 namespace {
@@ -44,17 +45,9 @@ const Model& model() {
   return m;
 }
 
-TrimSpec paper_condition() {
-  TrimSpec s;
-  s.h_m = 980.0;
-  s.V_tas_mps = 92.6;
-  s.heading_deg = 180.0;
-  s.flap_deg = 20.0;
-  return s;
-}
 
 const TrimResult& trimmed() {
-  static const TrimResult t = trim(model(), make_data(model()), paper_condition());
+  static const TrimResult t = trim(model(), make_data(model()), test::paper_condition());
   return t;
 }
 
@@ -197,7 +190,7 @@ BENCHMARK(BM_OpenLoopFlight300s)->ArgName("method")->Arg(1)->Arg(2)->Unit(benchm
 
 void BM_Trim(benchmark::State& state) {
   const Data d = make_data(model());
-  for (auto _ : state) benchmark::DoNotOptimize(trim(model(), d, paper_condition()));
+  for (auto _ : state) benchmark::DoNotOptimize(trim(model(), d, test::paper_condition()));
 }
 BENCHMARK(BM_Trim)->Unit(benchmark::kMicrosecond);
 
