@@ -27,12 +27,13 @@ models:
   # Heading 3e-3 rad: in the nonlinear turn the trimmed turn rate is not the flown one and the
   # heading error integrates (5e-4: 44 of 200 SPC flights declared unanticipated, heading the
   # largest innovation; 3e-3: 15 of 200). Altitude 1 m: what the linear model misses of the
-  # altitude integral (5 cm: the SPC's pitch activity declared unanticipated at 15-19 s).
+  # altitude integral (5 cm: the SPC's pitch activity declared unanticipated at 15-19 s). These
+  # were tuned with the kinematics linearised; they were kept with exact_kinematics below.
   output_model_error_std: [5.0e-4, 5.0e-4, 3.0e-3, 5.0e-2, 2.0e-4, 2.0e-4, 1.0]
   # The rigid-body kinematics and gravity carried exactly, the rest linearised (fdi/b747_models.h,
   # RigidKinematics): a bank built wings level then explains the 25 deg roll-in to the heading
-  # change. Linearised (false): 7 of 200 SPC nominal flights declared unanticipated, 5 of them in
-  # the roll-in; exact: 2, both moderate, none in the roll-in (docs/fdi.md).
+  # change. Linearised (false): 7 of 200 SPC nominal flights raised a declaration, 5 of them in
+  # the roll-in; exact: 2, both moderate, neither in the roll-in (docs/fdi.md).
   exact_kinematics: true
   faults:
     # 1 deg: the spread of a lock angle about the command when the IMM hands a lock model the
