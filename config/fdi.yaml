@@ -7,11 +7,14 @@ models:
   # four 1 s engine lags stay states.
   static_servo_time_constant_s: 0.3
   held_controls: [outer_flaps, inner_flaps, landing_gear]  # the scenarios never move them
-  # MIL-F-8785C light turbulence at 980 m, 92.6 m/s (aircraft/src/dryden_scales.cpp):
-  # sigma_u = sigma_v = 1.17 m/s, sigma_w = 0.77 m/s. One sigma for the three axes, 1 m/s.
-  # The correlation time is not L/V (3-11 s) but 0.5 s: what matters to the filter is the
-  # sample-to-sample change, and with tau = 3 s the 10 Hz innovations of V, alpha and beta
-  # in the nonlinear flight were 1.4-1.9 sigma RMS; with 0.5 s they are 0.7-0.8.
+  # The fast translational gust: one sigma for the three axes, 1 m/s, with a correlation time
+  # not of L/V but of 0.5 s: what matters to the filter is the sample-to-sample change, and
+  # with tau = 3 s the 10 Hz innovations of V, alpha and beta in the nonlinear flight were
+  # 1.4-1.9 sigma RMS; with 0.5 s they are 0.7-0.8. (This was first set against sigma_u =
+  # 1.17 m/s, sigma_w = 0.77 m/s, which are not the plant's values: its
+  # MIL-F-8785C light turbulence at 980 m has sigma_u = sigma_v = sigma_w = 2.215 m/s at
+  # L = 533 m, aircraft/src/dryden_scales.cpp, docs/turbulence-sensors.md. The slow gust below
+  # carries the u component's long part.)
   turbulence_std_mps: 1.0
   turbulence_correlation_time_s: 0.5
   # Rotary gusts: sigma_p = 1.9 sigma_w / sqrt(L_w b) = 0.006 rad/s, tau_p = 4 b / (pi V) =
@@ -19,6 +22,12 @@ models:
   # them every nonlinear flight in light turbulence was declared unanticipated within 5 s.
   turbulence_rate_std_radps: 0.006
   turbulence_rate_correlation_time_s: 0.8
+  # A long gust: the plant's Dryden u-component itself, sigma_u = 2.215 m/s at L_u / V =
+  # 533 m / 92.6 m/s = 5.76 s (MIL-F-8785C light above 2000 ft, aircraft/src/dryden_scales.cpp).
+  # Without it a long gust (airspeed 4-6 m/s fast for 6 s, seed 26) was declared unanticipated
+  # under both controllers; with it (1.17 m/s or 2.215 m/s alike) it is not (docs/fdi.md).
+  turbulence_slow_std_mps: 2.215
+  turbulence_slow_correlation_time_s: 5.76
   sensor_noise_scale: 1.0            # the paper's Table 2 sensors
   # What the linear reduced model cannot explain, SI, phi theta psi V alpha beta h: the
   # residualised 0.05 s servo lag seen through the tiny Table 2 angle noise. 5e-4 rad on the

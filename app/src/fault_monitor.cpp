@@ -50,6 +50,7 @@ fdi::FdiConfig for_turbulence(fdi::FdiConfig config, const aircraft::TurbulenceP
   const double ratio = std::max(1.0, aircraft::dryden_scales(turbulence.intensity, h_m).sigma_u_mps / light);
   config.models.turbulence_std_mps *= ratio;
   config.models.turbulence_rate_std_radps *= ratio;
+  config.models.turbulence_slow_std_mps *= ratio;
   return config;
 }
 

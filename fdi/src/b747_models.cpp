@@ -168,29 +168,40 @@ ReducedModel reduce(const aircraft::Model& model, const aircraft::LinearModel& l
 ModelSet build_b747_model_set(const aircraft::Model& model, const aircraft::Data& data,
                               const aircraft::TrimResult& trim, const B747ModelParams& params) {
   if (!(params.sample_time_s > 0) || !(params.turbulence_correlation_time_s > 0) ||
-      !(params.turbulence_rate_correlation_time_s > 0)) {
-    throw std::invalid_argument("B747ModelParams: sample time and correlation time must be > 0");
+      !(params.turbulence_rate_correlation_time_s > 0) ||
+      (params.turbulence_slow_std_mps > 0 && !(params.turbulence_slow_correlation_time_s > 0))) {
+    throw std::invalid_argument("B747ModelParams: sample time and correlation times must be > 0");
   }
   const aircraft::LinearModel lin = aircraft::linearize(model, data, trim.x, trim.u);
   const ReducedModel r = reduce(model, lin, params);
-  const Eigen::Index n = r.A.rows(), na = n + kNumGust, m = r.B.cols(), p = r.C.rows();
+  const Eigen::Index slow = params.turbulence_slow_std_mps > 0 ? 1 : 0;
+  const Eigen::Index n = r.A.rows(), na = n + kNumGust + slow, m = r.B.cols(), p = r.C.rows();
 
   // Turbulence as six first-order Gauss–Markov states (stationary σ, time constant τ): three
   // velocities that act through the air-relative velocity on the dynamics and on V, α, β, and
-  // three rotary gusts that act on the moments.
+  // three rotary gusts that act on the moments; optionally a seventh, a slow u gust.
   const double tau = params.turbulence_correlation_time_s;
   const double tau_rate = params.turbulence_rate_correlation_time_s;
   Eigen::MatrixXd Ac = Eigen::MatrixXd::Zero(na, na), Bc = Eigen::MatrixXd::Zero(na, m);
   Eigen::MatrixXd Cc(p, na), Qc = Eigen::MatrixXd::Zero(na, na);
   Ac.topLeftCorner(n, n) = r.A;
-  Ac.topRightCorner(n, kNumGust) = r.G;
+  Ac.block(0, n, n, kNumGust) = r.G;
   for (Eigen::Index g = 0; g < kNumGust; ++g) Ac(n + g, n + g) = -1.0 / (g < kNumGustVelocities ? tau : tau_rate);
   Bc.topRows(n) = r.B;
-  Cc << r.C, -r.C.middleCols(kLinU, kNumGustVelocities), Eigen::MatrixXd::Zero(p, kNumGust - kNumGustVelocities);
+  Cc.leftCols(n + kNumGust) << r.C, -r.C.middleCols(kLinU, kNumGustVelocities),
+      Eigen::MatrixXd::Zero(p, kNumGust - kNumGustVelocities);
   for (Eigen::Index g = 0; g < kNumGust; ++g) {
     const bool velocity = g < kNumGustVelocities;
     const double sigma = velocity ? params.turbulence_std_mps : params.turbulence_rate_std_radps;
     Qc(n + g, n + g) = 2 * sigma * sigma / (velocity ? tau : tau_rate);
+  }
+  if (slow) {
+    const Eigen::Index g = n + kNumGust;
+    const double tau_slow = params.turbulence_slow_correlation_time_s, sigma = params.turbulence_slow_std_mps;
+    Ac.block(0, g, n, 1) = r.G.col(kLinU);
+    Ac(g, g) = -1.0 / tau_slow;
+    Cc.col(g) = -r.C.col(kLinU);
+    Qc(g, g) = 2 * sigma * sigma / tau_slow;
   }
 
   NominalModel nominal;

@@ -14,6 +14,7 @@
 #include <random>
 
 #include "aircraft/aircraft_params.h"
+#include "aircraft/dryden_scales.h"
 #include "aircraft/linearize.h"
 #include "aircraft/rigid_body.h"
 #include "aircraft/state.h"
@@ -71,6 +72,7 @@ const B747ModelParams& model_params() {
     m.turbulence_std_mps = kTruthGustStd_mps;
     m.turbulence_correlation_time_s = kTruthGustCorrelation_s;
     m.turbulence_rate_std_radps = 0;
+    m.turbulence_slow_std_mps = 0;
     m.exact_kinematics = false;  // the harness's truth is the linearisation, kinematics included
     return m;
   }();
@@ -255,6 +257,26 @@ TEST(B747Models, SetHasTheFourModelsAndTheirParameters) {
   EXPECT_EQ(set.num_outputs(), 7);
   EXPECT_NEAR(set.y_op[3], 92.6, 1e-9);
   EXPECT_NEAR(set.y_op[6], 980.0, 1e-9);
+}
+
+// config/fdi.yaml's slow gust is the Dryden u-component of light turbulence at the paper's
+// condition (MIL-F-8785C: sigma_u, L_u / V), a Gauss–Markov state sampled exactly, seen by the
+// outputs as the fast u gust is.
+TEST(B747Models, SlowGustIsTheDrydenUComponentAtItsOwnScale) {
+  const B747ModelParams& p = fdi_config().models;
+  const aircraft::DrydenScales light = aircraft::dryden_scales(aircraft::TurbulenceIntensity::light, 980.0);
+  EXPECT_NEAR(p.turbulence_slow_std_mps, light.sigma_u_mps, 0.01);
+  EXPECT_NEAR(p.turbulence_slow_correlation_time_s, light.L_u_m / 92.6, 0.05);
+
+  const ModelSet set = build_b747_model_set(model(), aircraft::make_data(model()), paper_trim(), p);
+  ASSERT_EQ(set.num_states(), 25);  // 10 rigid, 4 engines, 6 gusts, the slow gust, 4 fault states
+  const Eigen::Index fast_u = 14, slow_u = 20;
+  const LinearModel& nominal = set.models[0];
+  const double T = p.sample_time_s, tau = p.turbulence_slow_correlation_time_s, s = p.turbulence_slow_std_mps;
+  EXPECT_NEAR(nominal.A(slow_u, slow_u), std::exp(-T / tau), 1e-12);
+  EXPECT_NEAR(nominal.Q(slow_u, slow_u), s * s * (1 - std::exp(-2 * T / tau)), 1e-9 * s * s);
+  EXPECT_LT((nominal.C.col(slow_u) - nominal.C.col(fast_u)).norm(), 1e-12 * nominal.C.col(fast_u).norm());
+  EXPECT_GT(nominal.C.col(fast_u).norm(), 0.0);
 }
 
 // The set starts from the filtered covariance after 2^9 samples; the doubling that computes it

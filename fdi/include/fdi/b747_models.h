@@ -32,6 +32,11 @@ struct B747ModelParams {
   // Rotary gusts (p, q, r) the same way, acting on the aerodynamic damping moments.
   double turbulence_rate_std_radps = 0;
   double turbulence_rate_correlation_time_s = 0;
+  // Optional: a second, slow longitudinal gust, the Dryden u-component at its own scale L_u/V,
+  // acting as the fast one's u (0: none). The fast gust stands for the sample-to-sample change;
+  // this one holds a long gust's airspeed offset.
+  double turbulence_slow_std_mps = 0;
+  double turbulence_slow_correlation_time_s = 0;
   // Multiplies the Table 2 sensor noise (1 = the paper's sensors).
   double sensor_noise_scale = 0;
   // Added to the sensor noise, SI, in Output order: what the linear model cannot explain of the
@@ -51,6 +56,8 @@ struct B747ModelParams {
     v.field("turbulence_correlation_time_s", turbulence_correlation_time_s, 1e-3, 100.0);
     v.field("turbulence_rate_std_radps", turbulence_rate_std_radps, 0.0, 1.0);
     v.field("turbulence_rate_correlation_time_s", turbulence_rate_correlation_time_s, 1e-3, 100.0);
+    v.optional("turbulence_slow_std_mps", turbulence_slow_std_mps, 0.0, 20.0);
+    v.optional("turbulence_slow_correlation_time_s", turbulence_slow_correlation_time_s, 0.0, 1000.0);
     v.field("sensor_noise_scale", sensor_noise_scale, 1e-6, 1e6);
     v.field("output_model_error_std", output_model_error_std);
     v.optional("exact_kinematics", exact_kinematics);
