@@ -3,7 +3,8 @@
 // runaway rate) on a base model of 12 states (longitudinal + lateral), 17 (the first 747
 // binding: 10 rigid, 4 engines, 3 gust states) or 20 (the binding now: 6 gust states, rotary
 // gusts included), with 4, 8 or all 30 inputs; the last also with the rigid-body kinematics
-// carried exactly (fdi/b747_models.h, RigidKinematics), as config/fdi.yaml flies it.
+// carried exactly (fdi/b747_models.h, RigidKinematics), and 21 with them: the slow gust state too,
+// as config/fdi.yaml flies it.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -89,6 +90,7 @@ BENCHMARK(ClassifierStep)
     ->Args({17, 30, 0})
     ->Args({20, 30, 0})
     ->Args({20, 30, 1})
+    ->Args({21, 30, 1})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
