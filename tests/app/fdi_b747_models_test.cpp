@@ -12,6 +12,9 @@
 #include <memory>
 #include <numbers>
 #include <random>
+#include <sstream>
+#include <fstream>
+#include <filesystem>
 
 #include "aircraft/aircraft_params.h"
 #include "aircraft/dryden_scales.h"
@@ -22,6 +25,7 @@
 #include "aircraft/trim.h"
 #include "../fdi/linear_test_systems.h"
 #include "app/config_reader.h"
+#include "config_errors.h"
 #include "paper_condition.h"
 #include "fdi/b747_models.h"
 #include "fdi/classifier.h"
@@ -378,6 +382,25 @@ TEST(B747Models, RigidKinematicsAreThePlantsInATurn) {
   remainder.evaluate(0.5 * x, r2);
   EXPECT_GT(r1.norm(), 1e-6);
   EXPECT_NEAR(r2.norm() / r1.norm(), 0.25, 0.02);
+}
+
+// A slow gust needs its correlation time: rejected at the key, before anything is built.
+TEST(B747Models, SlowGustWithoutCorrelationTimeIsRejected) {
+  std::ifstream in(std::string(B747SIM_SOURCE_DIR) + "/config/fdi.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string from = "turbulence_slow_correlation_time_s: 5.76";
+  const std::size_t at = yaml.find(from);
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, from.size(), "turbulence_slow_correlation_time_s: 0");
+  const std::string path = (std::filesystem::temp_directory_path() / "b747sim_fdi_slow_gust.yaml").string();
+  std::ofstream(path) << yaml;
+  const std::vector<std::string> errors = app::test::config_errors([&] { app::load_config<FdiConfig>(path); });
+  std::filesystem::remove(path);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find(path + ":"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("models.turbulence_slow_correlation_time_s"), std::string::npos) << errors[0];
 }
 
 TEST(B747Models, ConfigLoads) {

@@ -63,6 +63,11 @@ struct B747ModelParams {
     v.optional("exact_kinematics", exact_kinematics);
     v.field("faults", faults);
   }
+  template <class C>
+  void check(C& c) const {
+    if (turbulence_slow_std_mps > 0 && !(turbulence_slow_correlation_time_s > 0))
+      c.fail("turbulence_slow_correlation_time_s", "must be > 0 with a slow gust (turbulence_slow_std_mps > 0)");
+  }
 };
 
 // The reduced continuous model the bank is built from: rigid states u v w p q r phi theta psi h
