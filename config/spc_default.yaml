@@ -64,6 +64,11 @@ elevator_lock:             # Table 1: aileron, stabilizer, rudder, engine
     input_weight: [1.0, 1.0, 1.0, 1.0]                   # aileron, stabilizer, rudder (1/rad^2), engine
     input_rate_weight: [1.0e4, 3.0e3, 1.0e4, 1.0e3]
   excitation_amplitude: [0.035, 0.009, 0.035, 0.1]      # stabilizer 0.5 deg: its 0.5 deg/s rate limit
+  # engines flip every 2 s on average: the 0.2 EPR swing takes 1.8 s at the 0.11 EPR/s spool-up,
+  # so at 0.5 s they never reached it and the identified thrust -> airspeed response was
+  # -0.03 / +0.31 m/s at 2 / 5 s; the closed loop then flipped it and held idle while 35 m/s
+  # slow (seed 3 lost 351 m). The nominal and unanticipated modes keep 0.2 (docs/closed-loop.md)
+  excitation_switch_probability: [0.2, 0.2, 0.2, 0.05]
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
   output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]
   output_max: [0.61, 0.35, 1.0e9, 130, 0.21, 0.26, 1.0e9]

@@ -27,15 +27,25 @@ std::string hex(double x) {
   return text;
 }
 
+std::vector<double> switch_probabilities(const SpcModeParams& p, const SpcFlightParams& all) {
+  if (!p.excitation_switch_probability.empty()) return p.excitation_switch_probability;
+  return std::vector<double>(p.excitation_amplitude.size(), all.excitation.switch_probability);
+}
+
+std::string hex_list(const std::vector<double>& values) {
+  std::string text = "[";
+  for (const double x : values) text += hex(x) + ",";
+  return text + "]";
+}
+
 // Everything the mode adds to the run's context: the identification flight is a function of
 // the two together.
 std::string identification_key(const std::string& context, InputSetKind kind, const SpcModeParams& p,
                                const SpcFlightParams& all, int samples) {
-  std::string key = context + "\nidentification: {set: " + std::string(to_string(kind)) + ", samples: " +
-                    std::to_string(samples) + ", seed: " + std::to_string(all.identification_seed) +
-                    ", switch_probability: " + hex(all.excitation.switch_probability) + ", amplitudes: [";
-  for (const double a : p.excitation_amplitude) key += hex(a) + ",";
-  return key + "]}";
+  return context + "\nidentification: {set: " + std::string(to_string(kind)) + ", samples: " +
+         std::to_string(samples) + ", seed: " + std::to_string(all.identification_seed) +
+         ", switch_probabilities: " + hex_list(switch_probabilities(p, all)) +
+         ", amplitudes: " + hex_list(p.excitation_amplitude) + "}";
 }
 
 IdentificationData identification_data(const IdentificationSource& source, const FlightSetup& setup,
@@ -44,7 +54,7 @@ IdentificationData identification_data(const IdentificationSource& source, const
   const std::string key = identification_key(source.context, kind, p, all, samples);
   if (source.cache)
     if (std::optional<IdentificationData> hit = source.cache->load(key)) return *std::move(hit);
-  IdentificationData data = identification_flight(setup, kind, p.excitation_amplitude, all.excitation, samples, {},
+  IdentificationData data = identification_flight(setup, kind, p.excitation_amplitude, switch_probabilities(p, all), samples, {},
                                                   identification_seed(all.identification_seed, kind));
   if (source.cache) source.cache->store(key, data);
   return data;

@@ -21,6 +21,7 @@
 #include "app/config_reader.h"
 #include "app/references.h"
 #include "paper_condition.h"
+#include "paper_model.h"
 
 namespace b747::app {
 namespace {
@@ -31,11 +32,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kTick = 0.01;
 constexpr int kTicksPerStep = 10;  // the autopilot runs at 10 Hz
 
-const aircraft::Model& model() {
-  static const aircraft::Model m = aircraft::build_model(load_config<aircraft::AircraftParams>(
-      std::string(B747SIM_SOURCE_DIR) + "/config/b747_100_200.yaml"));
-  return m;
-}
+const aircraft::Model& model() { return test::paper_model(); }
 
 const control::BaselineParams& gains() {
   static const auto p = load_config<control::BaselineParams>(std::string(B747SIM_SOURCE_DIR) +

@@ -17,15 +17,12 @@
 #include "app/config_reader.h"
 #include "app/scenario.h"
 #include "paper_condition.h"
+#include "paper_model.h"
 
 namespace b747::app {
 namespace {
 
-const aircraft::Model& model() {
-  static const aircraft::Model m = aircraft::build_model(load_config<aircraft::AircraftParams>(
-      std::string(B747SIM_SOURCE_DIR) + "/config/b747_100_200.yaml"));
-  return m;
-}
+const aircraft::Model& model() { return test::paper_model(); }
 
 struct Trace {
   std::vector<double> h_m, V_tas_mps, phi_rad, theta_rad, psi_rad, alpha_rad, beta_rad;

@@ -91,6 +91,9 @@ TEST_F(SpcParamsConfig, DefaultFileDecodesToItsValues) {
   EXPECT_EQ(nominal.output_weight, (std::vector<double>{1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0}));
   EXPECT_EQ(nominal.input_rate_weight, (std::vector<double>{1.0e4, 3.0e3, 1.0e4, 1.0e3}));
   EXPECT_EQ(params.nominal.excitation_amplitude, (std::vector<double>{0.035, 0.017, 0.035, 0.1}));
+  EXPECT_TRUE(params.nominal.excitation_switch_probability.empty());  // excitation.switch_probability
+  EXPECT_EQ(params.excitation.switch_probability, 0.2);
+  EXPECT_EQ(params.elevator_lock.excitation_switch_probability, (std::vector<double>{0.2, 0.2, 0.2, 0.05}));
 
   const control::SpcParams& unanticipated = params.unanticipated.spc;
   EXPECT_EQ(unanticipated.prediction_horizon, 80);
@@ -127,6 +130,23 @@ TEST_F(SpcParamsConfig, ControlHorizonBeyondPredictionHorizonIsRejected) {
   const auto errors = errors_with("    control_horizon: 5", "    control_horizon: 60", "control_horizon", where);
   EXPECT_EQ(errors,
             std::vector<std::string>{located(where, "nominal.spc.control_horizon: must not exceed prediction_horizon")});
+}
+
+TEST_F(SpcParamsConfig, SwitchProbabilitiesNotOnePerInputAreRejected) {
+  Position where;
+  const auto errors = errors_with("  excitation_switch_probability: [0.2, 0.2, 0.2, 0.05]",
+                                  "  excitation_switch_probability: [0.2, 0.05]", "excitation_switch_probability",
+                                  where);
+  EXPECT_EQ(errors, std::vector<std::string>{located(
+                        where, "elevator_lock.excitation_switch_probability: needs one value per excitation_amplitude")});
+}
+
+TEST_F(SpcParamsConfig, SwitchProbabilityOfZeroIsRejected) {
+  Position where;
+  const auto errors = errors_with("  excitation_switch_probability: [0.2, 0.2, 0.2, 0.05]",
+                                  "  excitation_switch_probability: [0.2, 0.2, 0.2, 0]", "0]", where);
+  EXPECT_EQ(errors, std::vector<std::string>{located(
+                        where, "elevator_lock.excitation_switch_probability[3]: must be in [0.01, 1], got 0")});
 }
 
 }  // namespace

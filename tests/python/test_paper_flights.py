@@ -48,9 +48,9 @@ class Flight:
 
 
 class PaperFlights(TempDirTest):
-    def fly(self, scenario, *extra):
-        log = self.dir / (scenario.replace("/", "_") + ".h5")
-        fly(ROOT / "scenarios" / (scenario + ".yaml"), log, "--seed", "1", *extra, timeout=300,
+    def fly(self, scenario, *extra, seed=1):
+        log = self.dir / (scenario.replace("/", "_") + f"_{seed}.h5")
+        fly(ROOT / "scenarios" / (scenario + ".yaml"), log, "--seed", str(seed), *extra, timeout=300,
             exit_codes=(0, 3))
         return Flight(log)
 
@@ -80,6 +80,18 @@ class PaperFlights(TempDirTest):
         self.assert_heading_change_and_descent(spc)
         baseline = self.fly("baseline/elevator_lock")
         self.assertGreater(np.abs(baseline.window("h_m", 18, 200) - 980.0).max(), 100.0)
+
+    def test_elevator_lock_spc_holds_altitude_on_the_other_table_seeds(self):
+        # seed 3 is reconfigured at 24.8 s; with the engines excited as fast as the surfaces in
+        # its identification flight the mode held idle 35 m/s slow and lost 351 m
+        for seed in (2, 3):
+            with self.subTest(seed=seed):
+                spc = self.fly("elevator_lock", seed=seed)
+                self.assertEqual(spc.status, "completed")
+                self.assertEqual(spc.declared[0][1], "elevator_lock")
+                self.assertLessEqual(np.abs(spc.window("h_m", 40, 200) - 980.0).max(), 50.0)
+                self.assertGreater(spc.window("V_tas_mps", 40, 200).min(), 75.0)
+                self.assert_heading_change_and_descent(spc)
 
     def test_rudder_runaway_baseline_cannot_hold_heading(self):
         baseline = self.fly("baseline/rudder_runaway")

@@ -13,6 +13,7 @@
 
 namespace b747::app {
 
+// The default for every input; a mode may set its own per input (SpcModeParams).
 struct ExcitationParams {
   double switch_probability = 0.0;  // per 0.1 s step: mean PRBS hold 0.1 s / p
 
@@ -25,10 +26,11 @@ struct IdentificationData {
 };
 
 // `setup` is the run's own (aircraft, trim, turbulence, sensors, integrator); its faults and
-// references are replaced by `faults` and none. amplitudes: one per input of `set`.
+// references are replaced by `faults` and none. amplitudes and switch_probabilities (per
+// 0.1 s step): one per input of `set`.
 IdentificationData identification_flight(const FlightSetup& setup, InputSetKind set,
                                          const std::vector<double>& amplitudes,
-                                         const ExcitationParams& excitation, int samples,
+                                         const std::vector<double>& switch_probabilities, int samples,
                                          const std::vector<TimedFault>& faults, std::uint64_t seed);
 
 }  // namespace b747::app

@@ -22,15 +22,23 @@ namespace b747::app {
 struct SpcModeParams {
   control::SpcParams spc;
   std::vector<double> excitation_amplitude;  // one per input of the set
+  // PRBS switch probability per 0.1 s step, one per input; empty = excitation.switch_probability
+  std::vector<double> excitation_switch_probability;
   std::vector<double> output_scale;          // 7: phi, theta, psi, V, alpha, beta, h
   std::vector<double> output_min, output_max;  // soft bounds, 7 each; empty = none
 
   template <class V> void visit(V& v) {
     v.field("spc", spc);
     v.field("excitation_amplitude", excitation_amplitude);
+    v.optional("excitation_switch_probability", excitation_switch_probability, 0.01, 1.0);
     v.field("output_scale", output_scale);
     v.optional("output_min", output_min);
     v.optional("output_max", output_max);
+  }
+
+  template <class C> void check(C& c) const {
+    if (!excitation_switch_probability.empty() && excitation_switch_probability.size() != excitation_amplitude.size())
+      c.fail("excitation_switch_probability", "needs one value per excitation_amplitude");
   }
 };
 
