@@ -6,6 +6,29 @@
 
 namespace b747::fdi {
 
+namespace {
+
+// The number of leading rows of A that couple states: every row after them has its diagonal
+// entry alone (the bank's servo lags, gusts and fault parameters evolve on their own).
+Eigen::Index coupled_rows(const Eigen::MatrixXd& A) {
+  Eigen::Index rows = A.rows();
+  while (rows > 0) {
+    const Eigen::Index i = rows - 1;
+    if ((A.row(i).head(i).array() != 0.0).any() || (A.row(i).tail(A.cols() - i - 1).array() != 0.0).any()) break;
+    rows = i;
+  }
+  return rows;
+}
+
+// The number of leading columns of C that hold a nonzero entry.
+Eigen::Index observed_columns(const Eigen::MatrixXd& C) {
+  Eigen::Index cols = C.cols();
+  while (cols > 0 && (C.col(cols - 1).array() == 0.0).all()) --cols;
+  return cols;
+}
+
+}  // namespace
+
 Eigen::MatrixXd filtered_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
                                     const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, int doublings) {
   if (doublings < 0 || doublings > 30) throw std::invalid_argument("filtered_covariance: doublings out of 0..30");
@@ -56,8 +79,14 @@ void KalmanFilter::predict(const LinearModel& model, const Eigen::Ref<const Eige
   xn_.noalias() = model.A * x_;
   xn_.noalias() += model.B * u;
   x_ = xn_;
-  nn_.noalias() = model.A * P_;
-  P_.noalias() = nn_ * model.A.transpose();
+  // A P A' with the uncoupled rows as a diagonal: the same sums as the full products (their
+  // other terms are exact zeros) at under half the cost on the bank's 10 coupled of 25 states.
+  const Eigen::Index n = model.A.rows(), coupled = coupled_rows(model.A), own = n - coupled;
+  const auto a_own = model.A.diagonal().tail(own).asDiagonal();
+  nn_.topRows(coupled).noalias() = model.A.topRows(coupled) * P_;
+  nn_.bottomRows(own).noalias() = a_own * P_.bottomRows(own);
+  P_.leftCols(coupled).noalias() = nn_ * model.A.topRows(coupled).transpose();
+  P_.rightCols(own).noalias() = nn_.rightCols(own) * a_own;
   P_ += model.Q;
 }
 
@@ -71,9 +100,11 @@ void KalmanFilter::update(const Eigen::MatrixXd& C, const Eigen::MatrixXd& R,
                           const Eigen::Ref<const Eigen::VectorXd>& y) {
   r_ = y;
   r_.noalias() -= C * x_;
-  CP_.noalias() = C * P_;
+  // The outputs see only the leading states (the bank's rigid ones): C's other columns are zero.
+  const Eigen::Index seen = observed_columns(C);
+  CP_.noalias() = C.leftCols(seen) * P_.topRows(seen);
   S_ = R;
-  S_.noalias() += CP_ * C.transpose();
+  S_.noalias() += CP_.leftCols(seen) * C.leftCols(seen).transpose();
   llt_.compute(S_);
   if (llt_.info() != Eigen::Success) {
     throw std::runtime_error("KalmanFilter: innovation covariance not positive definite");

@@ -4,15 +4,21 @@
 // binding: 10 rigid, 4 engines, 3 gust states) or 20 (the binding now: 6 gust states, rotary
 // gusts included), with 4, 8 or all 30 inputs; the last also with the rigid-body kinematics
 // carried exactly (fdi/b747_models.h, RigidKinematics), and 21 with them: the slow gust state too,
-// as config/fdi.yaml flies it.
+// as config/fdi.yaml flies it. ClassifierStep747 is the bank itself, built from config/ at the
+// paper's trim as the app builds it: its structure (states that evolve on their own) is real.
 #include <benchmark/benchmark.h>
 
 #include <memory>
 #include <vector>
 
 #include "../fdi/linear_test_systems.h"
+#include "aircraft/sensors.h"
+#include "aircraft/trim.h"
+#include "app/config_reader.h"
 #include "fdi/b747_models.h"
 #include "fdi/classifier.h"
+#include "fdi/fdi_config.h"
+#include "paper_condition.h"
 
 namespace b747::fdi {
 namespace {
@@ -92,6 +98,35 @@ BENCHMARK(ClassifierStep)
     ->Args({20, 30, 1})
     ->Args({21, 30, 1})
     ->Unit(benchmark::kMicrosecond);
+
+// The flown bank on trim outputs with Table 2-sized noise: the cost does not depend on the data.
+void ClassifierStep747(benchmark::State& state) {
+  const std::string root = B747SIM_SOURCE_DIR;
+  const aircraft::Model model =
+      aircraft::build_model(app::load_config<aircraft::AircraftParams>(root + "/config/b747_100_200.yaml"));
+  const FdiConfig config = app::load_config<FdiConfig>(root + "/config/fdi.yaml");
+  const aircraft::Data data = aircraft::make_data(model);
+  const aircraft::TrimResult trim = aircraft::trim(model, data, test::paper_condition());
+  Classifier classifier(build_b747_model_set(model, data, trim, config.models), config.classifier);
+  const Eigen::VectorXd u0 = classifier.imm().models().u_op, y0 = classifier.imm().models().y_op;
+  testing::Normal noise(11);
+  std::vector<Eigen::VectorXd> y(1000);
+  for (Eigen::VectorXd& yk : y) {
+    yk = y0;
+    for (Eigen::Index i = 0; i < yk.size(); ++i) yk[i] += 1e-3 * noise();
+  }
+  std::size_t k = 0;
+  double t = 0;
+  for (auto _ : state) {
+    classifier.step(t, y[k], u0);
+    benchmark::DoNotOptimize(classifier.weights().data());
+    k = (k + 1) % y.size();
+    t += config.classifier.sample_time_s;
+  }
+  state.counters["states"] = static_cast<double>(classifier.imm().models().num_states());
+  state.counters["models"] = static_cast<double>(classifier.imm().num_models());
+}
+BENCHMARK(ClassifierStep747)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace b747::fdi

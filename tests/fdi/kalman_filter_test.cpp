@@ -93,6 +93,7 @@ TEST(KalmanFilter, WrongModelFailsTheSameTests) {
 
 // The update multiplies the Joseph form out; on a covariance with a tiny-noise output it must
 // still give the Joseph form's P and the textbook gain, also in that output's direction.
+// Also with outputs that see only the leading states (the bank's C: its trailing columns zero).
 TEST(KalmanFilter, UpdateEqualsTheJosephForm) {
   const NominalModel plant = testing::random_plant(8, 4, 7, 21);
   std::mt19937_64 rng(22);
@@ -103,24 +104,65 @@ TEST(KalmanFilter, UpdateEqualsTheJosephForm) {
   R(0, 0) = 1e-11;  // an attitude sensor of Table 2
   const Eigen::VectorXd x = Eigen::VectorXd::NullaryExpr(8, [&] { return normal(rng); });
   const Eigen::VectorXd y = Eigen::VectorXd::NullaryExpr(7, [&] { return normal(rng); });
-  KalmanFilter filter(8, 7);
-  filter.set(x, P);
-  filter.update(plant.C, R, y);
+  for (const int unseen : {0, 3}) {
+    SCOPED_TRACE(unseen);
+    Eigen::MatrixXd C = plant.C;
+    C.rightCols(unseen).setZero();
+    KalmanFilter filter(8, 7);
+    filter.set(x, P);
+    filter.update(C, R, y);
 
-  const Eigen::MatrixXd S = plant.C * P * plant.C.transpose() + R;
-  const Eigen::MatrixXd K = P * plant.C.transpose() * S.inverse();
-  const Eigen::MatrixXd I_KC = Eigen::MatrixXd::Identity(8, 8) - K * plant.C;
-  const Eigen::MatrixXd joseph = I_KC * P * I_KC.transpose() + K * R * K.transpose();
-  EXPECT_LT((filter.P() - joseph).norm(), 1e-10 * joseph.norm());
-  const double c0Pc0 = (plant.C.row(0) * filter.P() * plant.C.row(0).transpose())(0, 0);
-  const double c0Jc0 = (plant.C.row(0) * joseph * plant.C.row(0).transpose())(0, 0);
-  // in the tiny-noise sensor's direction the posterior variance is about R(0, 0); the form
-  // multiplied out cancels terms of the size of P there, and keeps it to 1e-3 of R (5e-4 here)
-  EXPECT_GT(c0Pc0, 0);
-  EXPECT_LT(std::abs(c0Pc0 - c0Jc0), 1e-3 * R(0, 0));
-  EXPECT_LT((filter.x() - (x + K * (y - plant.C * x))).norm(), 1e-10 * x.norm());
-  EXPECT_EQ(filter.P(), filter.P().transpose());
-  EXPECT_GT(filter.P().selfadjointView<Eigen::Lower>().eigenvalues().minCoeff(), 0);
+    const Eigen::MatrixXd S = C * P * C.transpose() + R;
+    const Eigen::MatrixXd K = P * C.transpose() * S.inverse();
+    const Eigen::MatrixXd I_KC = Eigen::MatrixXd::Identity(8, 8) - K * C;
+    const Eigen::MatrixXd joseph = I_KC * P * I_KC.transpose() + K * R * K.transpose();
+    EXPECT_LT((filter.P() - joseph).norm(), 1e-10 * joseph.norm());
+    EXPECT_LT((filter.innovation_covariance() - S).norm(), 1e-12 * S.norm());
+    const double c0Pc0 = (C.row(0) * filter.P() * C.row(0).transpose())(0, 0);
+    const double c0Jc0 = (C.row(0) * joseph * C.row(0).transpose())(0, 0);
+    // in the tiny-noise sensor's direction the posterior variance is about R(0, 0); the form
+    // multiplied out cancels terms of the size of P there, and keeps it to 1e-3 of R (5e-4 here)
+    EXPECT_GT(c0Pc0, 0);
+    EXPECT_LT(std::abs(c0Pc0 - c0Jc0), 1e-3 * R(0, 0));
+    EXPECT_LT((filter.x() - (x + K * (y - C * x))).norm(), 1e-10 * x.norm());
+    EXPECT_EQ(filter.P(), filter.P().transpose());
+    EXPECT_GT(filter.P().selfadjointView<Eigen::Lower>().eigenvalues().minCoeff(), 0);
+  }
+}
+
+// predict() treats the trailing rows of A that hold only their diagonal entry as a diagonal;
+// the result is the full A P A' + Q, whatever the structure (none, the bank's, a coupled last row).
+TEST(KalmanFilter, PredictEqualsTheFullCovarianceProductForAnyRowStructure) {
+  constexpr int n = 9;
+  std::mt19937_64 rng(31);
+  std::normal_distribution<double> normal;
+  const Eigen::MatrixXd F = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+  const Eigen::MatrixXd P = F * F.transpose() + 1e-3 * Eigen::MatrixXd::Identity(n, n);
+  const Eigen::VectorXd x = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+  LinearModel model;
+  model.B = Eigen::MatrixXd::NullaryExpr(n, 2, [&] { return normal(rng); });
+  model.C = Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd G = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+  model.Q = G * G.transpose();
+  const Eigen::VectorXd u = Eigen::VectorXd::NullaryExpr(2, [&] { return normal(rng); });
+  const Eigen::MatrixXd dense = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+  for (const int coupled : {n, 4, 0}) {
+    SCOPED_TRACE(coupled);
+    model.A = dense;
+    for (int i = coupled; i < n; ++i) {
+      model.A.row(i).setZero();
+      model.A(i, i) = 0.5 + 0.05 * i;
+    }
+    for (const bool coupled_last_row : {false, true}) {
+      if (coupled_last_row) model.A(n - 1, 0) = 0.3;
+      KalmanFilter filter(n, n);
+      filter.set(x, P);
+      filter.predict(model, u);
+      const Eigen::MatrixXd expected = model.A * P * model.A.transpose() + model.Q;
+      EXPECT_LT((filter.P() - expected).norm(), 1e-13 * expected.norm());
+      EXPECT_LT((filter.x() - (model.A * x + model.B * u)).norm(), 1e-13 * x.norm());
+    }
+  }
 }
 
 // The doubling's covariance after 2^k samples against the sample-by-sample recursion.
