@@ -27,6 +27,7 @@
 #include "app/config_reader.h"
 #include "config_errors.h"
 #include "paper_condition.h"
+#include "paper_model.h"
 #include "fdi/b747_models.h"
 #include "fdi/classifier.h"
 #include "fdi/discretize.h"
@@ -41,11 +42,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kDt = 0.1;
 constexpr double kFaultTime_s = 18;  // the paper's onset
 
-const aircraft::Model& model() {
-  static const aircraft::Model m = aircraft::build_model(app::load_config<aircraft::AircraftParams>(
-      std::string(B747SIM_SOURCE_DIR) + "/config/b747_100_200.yaml"));
-  return m;
-}
+const aircraft::Model& model() { return test::paper_model(); }
 
 const aircraft::TrimResult& paper_trim() {
   static const aircraft::TrimResult t = aircraft::trim(model(), aircraft::make_data(model()), test::paper_condition());

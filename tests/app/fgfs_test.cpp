@@ -30,6 +30,7 @@
 #include "app/fgfs_pacer.h"
 #include "app/fgfs_udp.h"
 #include "paper_condition.h"
+#include "paper_model.h"
 
 namespace b747::app::fgfs {
 namespace {
@@ -281,11 +282,7 @@ TEST(Airspeed, CalibratedEqualsTrueAtSeaLevelAndLiesJustAboveEquivalentAloft) {
   EXPECT_LT(cas, 1.01 * eas);
 }
 
-const aircraft::Model& model() {
-  static const aircraft::Model m = aircraft::build_model(
-      load_config<aircraft::AircraftParams>(std::string(B747SIM_SOURCE_DIR) + "/config/b747_100_200.yaml"));
-  return m;
-}
+const aircraft::Model& model() { return test::paper_model(); }
 
 TEST(FrameBuilder, EulerRatesMatchDifferencedQuaternionKinematics) {
   aircraft::State x{};

@@ -9,16 +9,17 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "../fdi/linear_test_systems.h"
-#include "aircraft/sensors.h"
 #include "aircraft/trim.h"
 #include "app/config_reader.h"
 #include "fdi/b747_models.h"
 #include "fdi/classifier.h"
 #include "fdi/fdi_config.h"
 #include "paper_condition.h"
+#include "paper_model.h"
 
 namespace b747::fdi {
 namespace {
@@ -101,10 +102,8 @@ BENCHMARK(ClassifierStep)
 
 // The flown bank on trim outputs with Table 2-sized noise: the cost does not depend on the data.
 void ClassifierStep747(benchmark::State& state) {
-  const std::string root = B747SIM_SOURCE_DIR;
-  const aircraft::Model model =
-      aircraft::build_model(app::load_config<aircraft::AircraftParams>(root + "/config/b747_100_200.yaml"));
-  const FdiConfig config = app::load_config<FdiConfig>(root + "/config/fdi.yaml");
+  const aircraft::Model& model = test::paper_model();
+  const FdiConfig config = app::load_config<FdiConfig>(std::string(B747SIM_SOURCE_DIR) + "/config/fdi.yaml");
   const aircraft::Data data = aircraft::make_data(model);
   const aircraft::TrimResult trim = aircraft::trim(model, data, test::paper_condition());
   Classifier classifier(build_b747_model_set(model, data, trim, config.models), config.classifier);

@@ -18,6 +18,7 @@
 #include "app/integrator.h"
 #include "app/run.h"
 #include "paper_condition.h"
+#include "paper_model.h"
 
 // Every heap allocation of this executable is counted: the derivatives must make none.
 namespace {
@@ -39,11 +40,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace b747::aircraft {
 namespace {
 
-const Model& model() {
-  static const Model m = build_model(
-      app::load_config<AircraftParams>(std::string(B747SIM_SOURCE_DIR) + "/config/b747_100_200.yaml"));
-  return m;
-}
+const Model& model() { return test::paper_model(); }
 
 
 const TrimResult& trimmed() {

@@ -1,4 +1,5 @@
-// The 747 model of config/b747_100_200.yaml, built once for the app tests that fly it.
+// The 747 model of config/b747_100_200.yaml through the strict app reader, built once (for the
+// test and benchmark executables that link the app library).
 #pragma once
 
 #include <string>
