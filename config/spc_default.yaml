@@ -34,6 +34,11 @@ nominal:                   # Table 1: aileron, elevator, rudder, engine
     # reaches 110 now and then, and a gate at 25 (30 samples) doubled the false alarms
     learning_gate_innovation: 100
     learning_gate_hold: 10
+    # soft bounds by a quadratic penalty alone: the exact one (1e4 per unit of slack) turned the
+    # roll-in bang-bang once the predicted alpha touched 12 deg, +-15 deg of aileron at the rate
+    # limit, a false alarm on seed 11; 1e5 still does, 1e3 and 1e4 do not (docs/closed-loop.md)
+    slack_linear_weight: 0
+    slack_quadratic_weight: 1.0e4
     # 1 deg of theta costs as much as 1.8 m/s of V: with V at 10 the plan flew the airspeed on
     # the elevator and let theta sit 5 deg off its reference (docs/closed-loop.md)
     output_weight: [1.0e4, 3.0e4, 0, 3.0, 0, 1.0e4, 0]  # phi, theta, psi, V, alpha, beta, h (1/unit^2)
@@ -44,8 +49,9 @@ nominal:                   # Table 1: aileron, elevator, rudder, engine
   # (docs/closed-loop.md)
   excitation_amplitude: [0.035, 0.017, 0.035, 0.1]      # 2 deg, 1 deg, 2 deg, 0.1 EPR
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
-  # soft bounds (exact penalty, paper eq. 26): keep the plan away from stall and extreme
-  # attitudes; without them 1 of 3 seeds pitched up into stall (docs/closed-loop.md)
+  # soft bounds (paper eq. 26; penalised as set above, the other modes exactly): keep the plan
+  # away from stall and extreme attitudes; without them 1 of 3 seeds pitched up into stall
+  # (docs/closed-loop.md)
   output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]   # phi 35, theta -15, -, V, alpha -5, beta 15 deg, -
   output_max: [0.61, 0.35, 1.0e9, 130, 0.21, 0.26, 1.0e9]        # theta 20, alpha 12 deg
 elevator_lock:             # Table 1: aileron, stabilizer, rudder, engine

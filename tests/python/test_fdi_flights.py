@@ -71,6 +71,20 @@ class ClassifierInFlight(unittest.TestCase):
             first, _ = declarations(log)
             self.assertIsNone(first, f"seed {seed}, {controller}: {first}")
 
+    def test_the_spc_flies_the_roll_in_without_an_aileron_limit_cycle(self):
+        # Seed 11: with an exact penalty on its soft alpha bound (12 deg) the SPC went bang-bang
+        # once the roll-in's predicted alpha touched it, swung the ailerons +-15 deg at their rate
+        # limit, banked to 31.5 deg and was declared unanticipated at 109.7 s (docs/fdi.md).
+        out, log = fly(self.tmp.name, "nominal", "--seed", "11", "--set", "duration_s=300",
+                       controller="spc")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        first, _ = declarations(log)
+        self.assertIsNone(first)
+        with h5py.File(log, "r") as f:
+            t, phi = f["plant/time_s"][:], f["plant/phi_deg"][:]
+        roll_in = (t >= 100) & (t < 130)
+        self.assertLess(np.abs(phi[roll_in]).max(), 28.0)  # the outer loop's limit is 25 deg
+
     def test_moderate_and_no_turbulence_raise_no_declaration_either(self):
         # the bank's gust model follows the scenario's intensity (never below light's)
         for intensity in ("moderate", "off"):
