@@ -7,10 +7,11 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+
+#include "app/serial_vector_ops.h"
 
 namespace b747::app {
 namespace {
@@ -55,32 +56,6 @@ int rhs_trampoline(sunrealtype t, N_Vector x, N_Vector xdot, void* user_data) {
   return context->last_flag;
 }
 
-// The weighted RMS norm, which CVODE takes several times per step (error test, convergence test,
-// order selection, tolerance check): the serial vector's loop chains every addition on one sum;
-// four independent partial sums in a fixed order give the same result every run, some three
-// times faster for the plant's 43 states (docs/closed-loop.md, "Performance").
-double weighted_square_sum(N_Vector x, N_Vector w) {
-  const double* xd = N_VGetArrayPointer(x);
-  const double* wd = N_VGetArrayPointer(w);
-  const sunindextype n = N_VGetLength(x);
-  double s[4] = {0.0, 0.0, 0.0, 0.0};
-  sunindextype i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (sunindextype k = 0; k < 4; ++k) {
-      const double v = xd[i + k] * wd[i + k];
-      s[k] += v * v;
-    }
-  for (; i < n; ++i) {
-    const double v = xd[i] * wd[i];
-    s[0] += v * v;
-  }
-  return (s[0] + s[1]) + (s[2] + s[3]);
-}
-
-double weighted_rms_norm(N_Vector x, N_Vector w) {
-  return std::sqrt(weighted_square_sum(x, w) / static_cast<double>(N_VGetLength(x)));
-}
-
 // CVODE prints its own errors by default; ours are raised as exceptions with the same facts.
 void silent_error_handler(int, const char*, const char*, char*, void*) {}
 
@@ -116,9 +91,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& se
     throw std::invalid_argument("CvodeIntegrator: one absolute tolerance per state expected");
   if (SUNContext_Create(nullptr, &s_->context) != 0) throw IntegrationError("SUNContext_Create failed", t0_s);
   s_->x = check_ptr(N_VNew_Serial(n_, s_->context), "the state vector");
-  // CVODE clones every vector it needs from this one, operations table included
-  s_->x->ops->nvwsqrsumlocal = weighted_square_sum;
-  s_->x->ops->nvwrmsnorm = weighted_rms_norm;
+  install_compiled_vector_ops(s_->x);
   std::memcpy(N_VGetArrayPointer(s_->x), x0, sizeof(double) * static_cast<std::size_t>(n_));
 
   if (settings.method != IntegrationMethod::bdf && settings.method != IntegrationMethod::adams)
@@ -134,6 +107,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& se
           "CVodeSStolerances", t0_s);
   } else {
     s_->abstol = check_ptr(N_VNew_Serial(n_, s_->context), "the tolerance vector");
+    install_compiled_vector_ops(s_->abstol);
     std::memcpy(N_VGetArrayPointer(s_->abstol), absolute_tols.data(), sizeof(double) * absolute_tols.size());
     check(CVodeSVtolerances(s_->cvode, settings.relative_tol, s_->abstol), "CVodeSVtolerances", t0_s);
   }
