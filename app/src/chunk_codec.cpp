@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <tuple>
 
 #include "app/run_log.h"
 
@@ -64,7 +65,30 @@ std::span<const unsigned char> ChunkCodec::encode(const void* chunk, std::size_t
                                                   std::size_t element_size) {
   const std::size_t bytes = elements * element_size;
   if (bytes > shuffled_.size()) throw LogError("log chunk larger than the codec was sized for");
-  shuffle(static_cast<const unsigned char*>(chunk), elements, element_size, shuffled_.data());
+  const auto* in = static_cast<const unsigned char*>(chunk);
+  // periodic with the element's period: every element has the first one's bytes
+  const bool constant = elements > 0 && element_size <= std::tuple_size_v<decltype(ConstantChunk::element)> &&
+                        std::memcmp(in + element_size, in, bytes - element_size) == 0;
+  if (!constant) return deflate_shuffled(in, elements, element_size);
+  for (const ConstantChunk& slot : constants_)
+    if (slot.encoded_size > 0 && slot.elements == elements && slot.element_size == element_size &&
+        std::memcmp(slot.element.data(), in, element_size) == 0)
+      return {slot.encoded.data(), slot.encoded_size};
+  const std::span<const unsigned char> encoded = deflate_shuffled(in, elements, element_size);
+  if (encoded.size() > kConstantEncodedBytes) return encoded;
+  ConstantChunk& slot = constants_[next_constant_];
+  next_constant_ = (next_constant_ + 1) % kConstantSlots;
+  std::memcpy(slot.element.data(), in, element_size);
+  slot.elements = elements;
+  slot.element_size = element_size;
+  std::memcpy(slot.encoded.data(), encoded.data(), encoded.size());
+  slot.encoded_size = encoded.size();
+  return {slot.encoded.data(), slot.encoded_size};
+}
+
+std::span<const unsigned char> ChunkCodec::deflate_shuffled(const unsigned char* in, std::size_t elements,
+                                                            std::size_t element_size) {
+  shuffle(in, elements, element_size, shuffled_.data());
   if (deflateReset(&stream_) != Z_OK) throw LogError("zlib deflateReset failed");
   stream_.next_out = encoded_.data();
   stream_.avail_out = static_cast<uInt>(encoded_.size());

@@ -11,6 +11,7 @@
 
 #include <zlib.h>
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -35,11 +36,27 @@ class ChunkCodec {
   // Order-0 entropy of n <= max_chunk_bytes bytes.
   double entropy_bits_per_byte(const unsigned char* bytes, std::size_t n) const;
 
+  // A chunk of one repeated element (a surface at trim, a command never moved: 40 % of the
+  // nominal flight's chunks) encodes to the same few dozen bytes every time, so the encodings of
+  // the last kConstantSlots such chunks are kept (a log has one or two hundred series).
+  static constexpr std::size_t kConstantSlots = 256, kConstantEncodedBytes = 256;
+  struct ConstantChunk {
+    std::array<unsigned char, 16> element{};
+    std::size_t element_size = 0, elements = 0;
+    std::array<unsigned char, kConstantEncodedBytes> encoded{};
+    std::size_t encoded_size = 0;  // 0: empty slot
+  };
+
+  std::span<const unsigned char> deflate_shuffled(const unsigned char* chunk, std::size_t elements,
+                                                  std::size_t element_size);
+
   int level_;
   std::vector<double> count_log2_count_;  // c · log2 c for every count a plane can have
   z_stream stream_{};
   std::vector<unsigned char> shuffled_;
   std::vector<unsigned char> encoded_;
+  std::array<ConstantChunk, kConstantSlots> constants_;
+  std::size_t next_constant_ = 0;
 };
 
 // A byte plane whose order-0 entropy is at least this many bits per byte is stored: Huffman

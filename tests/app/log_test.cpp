@@ -264,7 +264,8 @@ TEST(RunLog, RoundTripAcrossBlockFlushes) {
 // The log encodes its chunks itself (shuffle, then deflate with incompressible byte planes
 // stored); HDF5's own filter pipeline decodes them here. Full-entropy doubles (every byte
 // plane stored), a constant (every plane compressed) and a smooth signal (both kinds), an
-// int32 channel, a partial last block, at every kind of level.
+// int32 channel, a partial last block, at every kind of level. Constant chunks reuse the
+// encoding of an earlier equal one: three constant series, two of them equal, interleaved.
 TEST(RunLog, SelfEncodedChunksDecodeBitExactlyThroughHdf5) {
   constexpr std::size_t kSmallBlock = 512, kSamples = 1300;
   for (const int level : {0, 1, 6}) {
@@ -282,12 +283,16 @@ TEST(RunLog, SelfEncodedChunksDecodeBitExactlyThroughHdf5) {
       LogGroup& g = log.group("/g", 100.0);
       const Channel noisy = g.add("noise", "1");
       const Channel constant = g.add("constant", "m");
+      const Channel zero = g.add("zero", "m");
+      const Channel same = g.add("same_constant", "m");
       const Channel wave = g.add("smooth", "m");
       const IntChannel counts = g.add_int("ints", "1");
       for (std::size_t k = 0; k < kSamples; ++k) {
         g.begin_sample(static_cast<double>(k));
         g.set(noisy, std::bit_cast<double>(noise[k]));
         g.set(constant, 980.0);
+        g.set(zero, 0.0);
+        g.set(same, 980.0);
         g.set(wave, smooth(k));
         g.set(counts, ints[k]);
       }
@@ -296,6 +301,8 @@ TEST(RunLog, SelfEncodedChunksDecodeBitExactlyThroughHdf5) {
     Reader r(path);
     const std::vector<double> noisy = r.doubles("/g/noise");
     const std::vector<double> constant = r.doubles("/g/constant");
+    const std::vector<double> zero = r.doubles("/g/zero");
+    const std::vector<double> same = r.doubles("/g/same_constant");
     const std::vector<double> wave = r.doubles("/g/smooth");
     const std::vector<std::int32_t> counts = r.ints("/g/ints");
     ASSERT_EQ(noisy.size(), kSamples);
@@ -303,6 +310,8 @@ TEST(RunLog, SelfEncodedChunksDecodeBitExactlyThroughHdf5) {
     for (std::size_t k = 0; k < kSamples; ++k) {
       ASSERT_EQ(std::bit_cast<std::uint64_t>(noisy[k]), noise[k]) << "level " << level << " sample " << k;
       ASSERT_EQ(constant[k], 980.0) << k;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(zero[k]), 0u) << k;
+      ASSERT_EQ(same[k], 980.0) << k;
       ASSERT_EQ(wave[k], smooth(k)) << k;
       ASSERT_EQ(counts[k], ints[k]) << k;
     }
@@ -316,6 +325,8 @@ TEST(RunLog, SelfEncodedChunksDecodeBitExactlyThroughHdf5) {
       EXPECT_EQ(stored_bytes("/g/constant"), raw);
     } else {
       EXPECT_LT(stored_bytes("/g/constant"), 0.02 * raw) << level;
+      EXPECT_EQ(stored_bytes("/g/same_constant"), stored_bytes("/g/constant")) << level;
+      EXPECT_LT(stored_bytes("/g/zero"), 0.02 * raw) << level;
       EXPECT_LT(stored_bytes("/g/smooth"), 0.8 * raw) << level;
       EXPECT_LT(stored_bytes("/g/noise"), 1.01 * raw) << level;  // stored, a few header bytes
     }
