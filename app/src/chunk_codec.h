@@ -38,7 +38,8 @@ class ChunkCodec {
 
   // A chunk of one repeated element (a surface at trim, a command never moved: 40 % of the
   // nominal flight's chunks) encodes to the same few dozen bytes every time, so the encodings of
-  // the last kConstantSlots such chunks are kept (a log has one or two hundred series).
+  // the last kConstantSlots such chunks are kept (a log has one or two hundred series); one
+  // longer than kConstantEncodedBytes is not.
   static constexpr std::size_t kConstantSlots = 256, kConstantEncodedBytes = 256;
   struct ConstantChunk {
     std::array<unsigned char, 16> element{};
