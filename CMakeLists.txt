@@ -37,14 +37,6 @@ if(B747SIM_SANITIZE)
   target_link_options(b747_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The git commit goes into --version and every log.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE B747SIM_GIT_COMMIT
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT B747SIM_GIT_COMMIT)
-  set(B747SIM_GIT_COMMIT "unknown")
-endif()
-
 # One library per top-level folder; sources are globbed so each folder owns its file list.
 function(b747_library name dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

@@ -1,6 +1,8 @@
 """The b747sim command line as a user and a campaign script meet it: exit codes, --set,
 --seed, check, the log it leaves, and SIGINT in the middle of a run."""
 import pathlib
+import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -27,6 +29,14 @@ class CommandLine(TempDirTest):
         out = run("--version")
         self.assertEqual(out.returncode, 0)
         self.assertRegex(out.stdout, r"^b747sim \d+\.\d+\.\d+ \(\S+\)")
+        # the commit is looked up at build time, not at configure time: it is the checkout's
+        # (without "-dirty", which an edit after the build may add)
+        commit = "unknown"
+        if shutil.which("git"):
+            described = subprocess.run(["git", "describe", "--always", "--abbrev=12"], cwd=ROOT,
+                                       capture_output=True, text=True)
+            commit = described.stdout.strip() if described.returncode == 0 else commit
+        self.assertRegex(out.stdout, r"\(" + re.escape(commit) + r"(-dirty)?\)")
         out = run("--help")
         self.assertEqual(out.returncode, 0)
         self.assertIn("check", out.stdout)
