@@ -52,8 +52,8 @@ nominal:                   # Table 1: aileron, elevator, rudder, engine
   # soft bounds (paper eq. 26; penalised as set above, the other modes exactly): keep the plan
   # away from stall and extreme attitudes; without them 1 of 3 seeds pitched up into stall
   # (docs/closed-loop.md)
-  output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]   # phi 35, theta -15, -, V, alpha -5, beta 15 deg, -
-  output_max: [0.61, 0.35, 1.0e9, 130, 0.21, 0.26, 1.0e9]        # theta 20, alpha 12 deg
+  output_min: [-0.61, -0.26, -.inf, 75, -0.09, -0.26, -.inf]   # phi 35, theta -15, -, V, alpha -5, beta 15 deg, -
+  output_max: [0.61, 0.35, .inf, 130, 0.21, 0.26, .inf]        # theta 20, alpha 12 deg
 elevator_lock:             # Table 1: aileron, stabilizer, rudder, engine
   spc:
     past_horizon: 20
@@ -76,8 +76,8 @@ elevator_lock:             # Table 1: aileron, stabilizer, rudder, engine
   # slow (seed 3 lost 351 m). The nominal and unanticipated modes keep 0.2 (docs/closed-loop.md)
   excitation_switch_probability: [0.2, 0.2, 0.2, 0.05]
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
-  output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]
-  output_max: [0.61, 0.35, 1.0e9, 130, 0.21, 0.26, 1.0e9]
+  output_min: [-0.61, -0.26, -.inf, 75, -0.09, -0.26, -.inf]
+  output_max: [0.61, 0.35, .inf, 130, 0.21, 0.26, .inf]
 unanticipated:             # Table 1: aileron, spoiler, elevator, stabilizer, rudder, left engines, right engines
   spc:
     past_horizon: 20
@@ -104,8 +104,8 @@ unanticipated:             # Table 1: aileron, spoiler, elevator, stabilizer, ru
     input_rate_weight: [1.0e4, 1.0e4, 3.0e3, 3.0e3, 1.0e4, 1.0e3, 1.0e3]
   excitation_amplitude: [0.035, 0.035, 0.017, 0.009, 0.035, 0.03, 0.03]
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
-  output_min: [-0.61, -0.26, -1.0e9, 75, -0.09, -0.26, -1.0e9]
-  output_max: [0.61, 0.35, 1.0e9, 130, 0.21, 0.26, 1.0e9]
+  output_min: [-0.61, -0.26, -.inf, 75, -0.09, -0.26, -.inf]
+  output_max: [0.61, 0.35, .inf, 130, 0.21, 0.26, .inf]
 reconfiguration:
   elevator_lock_airspeed_increase_mps: 10   # paper Fig. 5 raises V_ref after classification; amount not stated
   airspeed_reference_rate_mps2: 0.5

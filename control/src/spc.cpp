@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace b747::control {
 
@@ -49,11 +50,7 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
       q_(num_inputs + num_outputs),
       params_(params),
       predictor_(num_inputs, num_outputs, params),
-      qp_(params.control_horizon * num_inputs + 1,
-          4 * params.control_horizon * num_inputs + 1 + 2 * params.prediction_horizon * num_outputs,
-          qp_settings),
-      qp_inputs_only_(params.control_horizon * num_inputs + 1, 4 * params.control_horizon * num_inputs + 1,
-                      qp_settings),
+      qp_(params.control_horizon * num_inputs + 1, 4 * params.control_horizon * num_inputs + 1, qp_settings),
       q_w_(scaled_output_weight(num_outputs, params, op)),
       response_(num_inputs, num_outputs, params.prediction_horizon, params.control_horizon, q_w_),
       dead_test_(num_inputs, num_outputs, params.past_horizon, std::max(params.dead_input_window, 1)) {
@@ -120,8 +117,8 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
   H_ = H_const_;
 
   // Rows (eqs. 27-28): u ≤ hi, −u ≤ −lo, S_Δū ≤ Δu_max + E u_prev, −S_Δū ≤ −Δu_min − E u_prev,
-  // −ε ≤ 0, then [G −1] ≤ y_max − y_free, [−G −1] ≤ −y_min + y_free. Only the output rows
-  // change; without output bounds the QP gets the first 4·N_c·m + 1 rows only.
+  // −ε ≤ 0, then [G −1] ≤ y_max − y_free, [−G −1] ≤ −y_min + y_free for the bounded outputs
+  // (set_output_limits). Only the output rows change from step to step.
   A_.setZero(rows, nx);
   A_.block(0, 0, nu, nu).setIdentity();
   A_.block(nu, 0, nu, nu) = -Eigen::MatrixXd::Identity(nu, nu);
@@ -170,7 +167,6 @@ void Spc::reset() {
   health_.dead.setZero();
   dead_test_.clear();
   qp_.clear_warm_start();
-  qp_inputs_only_.clear_warm_start();
 }
 
 void Spc::reset(const Eigen::Ref<const Eigen::MatrixXd>& u_past, const Eigen::Ref<const Eigen::MatrixXd>& y_past) {
@@ -210,7 +206,16 @@ void Spc::set_output_limits(const Eigen::Ref<const Eigen::VectorXd>& y_min,
   require((y_min.array() <= y_max.array()).all(), "Spc::set_output_limits: y_min <= y_max");
   y_min_ = (y_min - y0_).cwiseQuotient(sy_);
   y_max_ = (y_max - y0_).cwiseQuotient(sy_);
-  output_bounds_ = (y_min_.array().isFinite() || y_max_.array().isFinite()).any();
+  // An output without bounds would give rows that can never bind but cost every QP iteration a
+  // product; one bounded on one side only gets b = +∞ on the other, which the QP skips.
+  std::vector<int> bounded;
+  for (int o = 0; o < l_; ++o)
+    if (std::isfinite(y_min_(o)) || std::isfinite(y_max_(o))) bounded.push_back(o);
+  bounded_outputs_ = Eigen::Map<const Eigen::VectorXi>(bounded.data(), static_cast<Eigen::Index>(bounded.size()));
+  response_.set_bounded_outputs(bounded_outputs_);
+  const int nu = nc_ * m_;
+  A_.bottomRows(2 * np_ * l_).leftCols(nu).setZero();  // the band's zeros, for any row layout
+  qp_ = DenseQp(nu + 1, 4 * nu + 1 + 2 * np_ * static_cast<int>(bounded.size()), qp_.settings());
 }
 
 void Spc::set_applied_input(const Eigen::Ref<const Eigen::VectorXd>& u_applied) {
@@ -332,16 +337,19 @@ void Spc::build_qp() {
   b_.segment(2 * nu, m_) += u_prev_;
   b_.segment(3 * nu, m_) -= u_prev_;
 
-  if (!output_bounds_) return;
-  // [G −1] ≤ y_max − y_free and [−G −1] ≤ y_free − y_min, every output: a side without a bound
-  // gets b = +∞ and the QP skips its row. G is written by columns (contiguous copies).
-  const int hi0 = 4 * nu + 1, lo0 = hi0 + np_ * l_;
-  response_.write_band(1.0, A_.block(hi0, 0, np_ * l_, nu));
-  response_.write_band(-1.0, A_.block(lo0, 0, np_ * l_, nu));
-  for (int r = 0; r < np_; ++r) {
-    b_.segment(hi0 + r * l_, l_) = y_max_ - y_free_.segment(r * l_, l_);
-    b_.segment(lo0 + r * l_, l_) = y_free_.segment(r * l_, l_) - y_min_;
-  }
+  // [G −1] ≤ y_max − y_free and [−G −1] ≤ y_free − y_min on the bounded outputs; an unbounded
+  // side gets b = +∞ and the QP skips its row. G is written by columns (contiguous copies).
+  const int k = static_cast<int>(bounded_outputs_.size());
+  if (k == 0) return;
+  const int hi0 = 4 * nu + 1, lo0 = hi0 + np_ * k;
+  response_.write_band(1.0, A_.block(hi0, 0, np_ * k, nu));
+  response_.write_band(-1.0, A_.block(lo0, 0, np_ * k, nu));
+  for (int r = 0; r < np_; ++r)
+    for (int c = 0; c < k; ++c) {
+      const int o = bounded_outputs_(c);
+      b_(hi0 + r * k + c) = y_max_(o) - y_free_(r * l_ + o);
+      b_(lo0 + r * k + c) = y_free_(r * l_ + o) - y_min_(o);
+    }
 }
 
 void Spc::plan() {
@@ -349,15 +357,14 @@ void Spc::plan() {
   window_.segment((p_ - 1) * q_ + m_, l_) = y_s_;
   predictor_.free_response(window_, y_free_);
   build_qp();
-  DenseQp& qp = output_bounds_ ? qp_ : qp_inputs_only_;
-  const int rows = qp.num_constraints();
-  const QpStatus status = qp.solve(H_, g_, A_.topRows(rows), b_.head(rows));
+  const int rows = qp_.num_constraints();
+  const QpStatus status = qp_.solve(H_, g_, A_.topRows(rows), b_.head(rows));
   report_.qp_status = status;
-  report_.qp_iterations = qp.iterations();
+  report_.qp_iterations = qp_.iterations();
   const int nu = nc_ * m_;
   if (status == QpStatus::solved) {
     report_.status = SpcStatus::solved;
-    const auto& x = qp.solution();
+    const auto& x = qp_.solution();
     u_s_ = x.head(m_);
     report_.slack = x(nu);
     y_plan_phys_ = y_free_;

@@ -47,6 +47,7 @@ void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov
         step_w_(to, c) = step_wt_(c, to) = sqrt_q_(k) * S[from];
       }
   }
+  gather_bounded_rows();
 }
 
 void SpcMoveResponse::add_gram(const Eigen::Ref<const Eigen::MatrixXd>& H0, Eigen::Ref<Eigen::MatrixXd> H) {
@@ -90,11 +91,33 @@ void SpcMoveResponse::add_response(const Eigen::Ref<const Eigen::VectorXd>& x, E
     y.segment(j * l_, (np_ - j) * l_).noalias() += full(j + 1 == nc_).topRows((np_ - j) * l_) * x.segment(j * m_, m_);
 }
 
+void SpcMoveResponse::set_bounded_outputs(const Eigen::Ref<const Eigen::VectorXi>& outputs) {
+  if ((outputs.array() < 0).any() || (outputs.array() >= l_).any())
+    throw std::invalid_argument("SpcMoveResponse::set_bounded_outputs: outputs in [0, l)");
+  bounded_outputs_ = outputs;
+  markov_b_.setZero(np_ * outputs.size(), m_);
+  step_b_.setZero(np_ * outputs.size(), m_);
+  gather_bounded_rows();
+}
+
+void SpcMoveResponse::gather_bounded_rows() {
+  const int k = static_cast<int>(bounded_outputs_.size());
+  for (int c = 0; c < m_; ++c)
+    for (int d = 0; d < np_; ++d)
+      for (int o = 0; o < k; ++o) {
+        markov_b_(d * k + o, c) = markov_(d * l_ + bounded_outputs_(o), c);
+        step_b_(d * k + o, c) = step_(d * l_ + bounded_outputs_(o), c);
+      }
+}
+
 void SpcMoveResponse::write_band(double sign, Eigen::Ref<Eigen::MatrixXd> out) const {
+  const int k = static_cast<int>(bounded_outputs_.size());
+  if (out.rows() != np_ * k || out.cols() != nc_ * m_)
+    throw std::invalid_argument("SpcMoveResponse::write_band: out is (N_p·k) × (N_c·m)");
   for (int j = 0; j < nc_; ++j) {
-    const Eigen::MatrixXd& x = full(j + 1 == nc_);
-    const int len = (np_ - j) * l_;
-    for (int i = 0; i < m_; ++i) out.col(j * m_ + i).segment(j * l_, len) = sign * x.col(i).head(len);
+    const Eigen::MatrixXd& x = j + 1 == nc_ ? step_b_ : markov_b_;
+    const int len = (np_ - j) * k;
+    for (int i = 0; i < m_; ++i) out.col(j * m_ + i).segment(j * k, len) = sign * x.col(i).head(len);
   }
 }
 

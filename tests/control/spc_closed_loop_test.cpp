@@ -195,6 +195,39 @@ TEST(SpcClosedLoop, ThePlanKeepsEveryOutputBoundUpToTheSlack) {
   EXPECT_GT(slack_steps, 0);
 }
 
+// An infinite bound adds no QP rows, a finite one that never binds adds rows that change nothing:
+// the two loops must fly the same inputs, and the one-sided bound must still shape the plan.
+TEST(SpcClosedLoop, InfiniteOutputBoundsActLikeBoundsThatNeverBind) {
+  Loop with_inf(loop_plant(0.01), loop_params()), with_far(loop_plant(0.01), loop_params());
+  const VectorXd rate = VectorXd::Constant(kInputs, 0.05);
+  VectorXd y_min(kOutputs), y_max(kOutputs);
+  // output 0 not bounded, output 1 below only (its reference is under the bound), output 2 on
+  // both sides: the QP's bounded outputs are 1 and 2, and must be matched to their bounds
+  y_min << -INFINITY, with_inf.y0(1) - 0.2, with_inf.y0(2) - 5.0;
+  y_max << INFINITY, INFINITY, with_inf.y0(2) + 5.0;
+  const VectorXd far = VectorXd::Constant(kOutputs, 1e6);
+  for (Loop* loop : {&with_inf, &with_far})
+    loop->spc.set_input_limits(loop->u0.array() - 0.6, loop->u0.array() + 0.6, -rate, rate);
+  with_inf.spc.set_output_limits(y_min, y_max);
+  with_far.spc.set_output_limits(y_min.cwiseMax(-far), y_max.cwiseMin(far));
+  int on_bound_steps = 0;
+  for (int k = 0; k < 300; ++k) {
+    const VectorXd r = with_inf.y0 + reference(k % 100 < 50 ? 1.0 : -1.0, -0.3);
+    const VectorXd u_inf = with_inf.spc.step(with_inf.measure(), r);
+    const VectorXd u_far = with_far.spc.step(with_far.measure(), r);
+    ASSERT_EQ(with_inf.spc.report().status, SpcStatus::solved) << k;
+    ASSERT_LT((u_inf - u_far).cwiseAbs().maxCoeff(), 1e-9) << k;
+    with_inf.apply(u_inf);
+    with_far.apply(u_far);
+    const VectorXd& plan = with_inf.spc.predicted_outputs();
+    double closest = INFINITY;
+    for (int s = 0; s < loop_params().prediction_horizon; ++s)
+      closest = std::min(closest, plan(s * kOutputs + 1) - y_min(1));
+    if (closest < 1e-6) ++on_bound_steps;
+  }
+  EXPECT_GT(on_bound_steps, 50);
+}
+
 TEST(SpcClosedLoop, RelaxesInputBoundsThatTheRateCannotReachAfterTheyShrink) {
   Loop loop(loop_plant(0.01), loop_params());
   const VectorXd rate = VectorXd::Constant(kInputs, 0.05);

@@ -75,10 +75,23 @@ TEST(SpcMoveResponse, EqualsTheDensePredictionMatrix) {
     EXPECT_LT(relative_error(y, y0 + G * x), 1e-12);
 
     MatrixXd band = MatrixXd::Zero(z.np * z.l + 3, nu + 2);  // into a block of a larger matrix
+    response.set_bounded_outputs(Eigen::VectorXi::LinSpaced(z.l, 0, z.l - 1));
     response.write_band(-1.0, band.block(2, 1, z.np * z.l, nu));
     EXPECT_LT(relative_error(band.block(2, 1, z.np * z.l, nu), -G), 1e-12);
     EXPECT_EQ(band.topRows(2).squaredNorm() + band.bottomRows(1).squaredNorm() + band.col(0).squaredNorm() +
                   band.col(nu + 1).squaredNorm(), 0.0);
+
+    // some outputs, out of order, set before new Markov parameters: the rows of G at those
+    // outputs, step by step
+    Eigen::VectorXi some(2);
+    some << z.l - 1, 0;
+    response.set_bounded_outputs(some);
+    response.set_markov(h);
+    MatrixXd rows = MatrixXd::Zero(z.np * 2, nu), rows_dense(z.np * 2, nu);
+    response.write_band(1.0, rows);
+    for (int r = 0; r < z.np; ++r)
+      for (int c = 0; c < 2; ++c) rows_dense.row(r * 2 + c) = G.row(r * z.l + some(c));
+    EXPECT_LT(relative_error(rows, rows_dense), 1e-12);
 
     const MatrixXd held = dense_prediction_matrix(h, z.m, z.l, z.np, 1);  // one move held throughout
     EXPECT_LT(relative_error(response.step_response(), held), 1e-12);
@@ -92,6 +105,10 @@ TEST(SpcMoveResponse, RejectsBadSizes) {
   EXPECT_THROW(SpcMoveResponse(2, 3, 5, 2, -q), std::invalid_argument);
   SpcMoveResponse response(2, 3, 5, 2, q);
   EXPECT_THROW(response.set_markov(MatrixXd::Zero(14, 2)), std::invalid_argument);
+  EXPECT_THROW(response.set_bounded_outputs(Eigen::VectorXi::Constant(1, 3)), std::invalid_argument);
+  response.set_bounded_outputs(Eigen::VectorXi::Constant(2, 0));
+  MatrixXd band = MatrixXd::Zero(5, 4);
+  EXPECT_THROW(response.write_band(1.0, band), std::invalid_argument);  // needs N_p·k = 10 rows
 }
 
 }  // namespace

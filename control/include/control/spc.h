@@ -79,7 +79,7 @@ class Spc {
   void reset(const Eigen::Ref<const Eigen::MatrixXd>& u_past, const Eigen::Ref<const Eigen::MatrixXd>& y_past);
 
   // Physical limits. Input bounds and per-sample rate limits (rate_min ≤ 0 ≤ rate_max) are
-  // hard; output bounds are soft (±inf = none). Settable at run time (e.g. after a fault).
+  // hard; output bounds are soft (±inf = none, and no QP rows). Settable at run time (e.g. after a fault).
   void set_input_limits(const Eigen::Ref<const Eigen::VectorXd>& u_min, const Eigen::Ref<const Eigen::VectorXd>& u_max,
                         const Eigen::Ref<const Eigen::VectorXd>& rate_min,
                         const Eigen::Ref<const Eigen::VectorXd>& rate_max);
@@ -122,11 +122,10 @@ class Spc {
   int m_, l_, p_, np_, nc_, q_;
   SpcParams params_;
   SpcPredictor predictor_;
-  DenseQp qp_;              // all rows, used while any output bound is set
-  DenseQp qp_inputs_only_;  // box, rate and slack rows only
+  DenseQp qp_;  // box, rate and slack rows, then a row per bounded output side and step
   Eigen::VectorXd q_w_;     // Q per scaled unit (l)
   SpcMoveResponse response_;  // ŷ = y_free + G ū and the QP terms of G, from the Markov parameters
-  bool output_bounds_ = false;
+  Eigen::VectorXi bounded_outputs_;  // the outputs with a finite y_min or y_max
 
   // scaling
   Eigen::VectorXd u0_, su_, y0_, sy_;

@@ -33,9 +33,13 @@ class SpcMoveResponse {
   void weighted_gradient(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::VectorXd> g);
   // y += G x (y: N_p·l, x: N_c·m).
   void add_response(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y) const;
-  // G, times sign, into the (N_p·l) × (N_c·m) block out, column by column: column j·m + i is
-  // column i of X shifted down by j output blocks. Only that band is written; the entries above
-  // it (row blocks r ≤ j) must be zero already and stay so.
+  // The outputs whose rows of G write_band writes (k of them, any order; none at construction).
+  // Allocates: call it when the output bounds change, not every sample.
+  void set_bounded_outputs(const Eigen::Ref<const Eigen::VectorXi>& outputs);
+  // Those rows of G, times sign, into the (N_p·k) × (N_c·m) block out: row r·k + c is row
+  // r·l + outputs(c) of G. Column j·m + i is column i of X shifted down by j row blocks, a
+  // contiguous copy; only that band is written, and the entries above it (row blocks r < j) must
+  // be zero already and stay so.
   void write_band(double sign, Eigen::Ref<Eigen::MatrixXd> out) const;
 
   // Step response S (N_p·l) × m, block n−1 = S_n: the response to an input held from t on.
@@ -44,6 +48,8 @@ class SpcMoveResponse {
  private:
   // A block of G for move type `held` (S) or not (h): block n−1 of h or S, at output rows.
   const Eigen::MatrixXd& full(bool held) const { return held ? step_ : markov_; }
+  // h and S at the bounded outputs' rows, from markov_ and step_.
+  void gather_bounded_rows();
 
   int m_, l_, np_, nc_, lw_;
   Eigen::VectorXi weighted_outputs_;
@@ -52,6 +58,8 @@ class SpcMoveResponse {
   // √Q-weighted rows of the weighted outputs, (N_p·l_w) × m, and the same transposed with the
   // rows padded for the tiled product (padded(m) × N_p·l_w).
   Eigen::MatrixXd markov_w_, step_w_, markov_wt_, step_wt_;
+  Eigen::VectorXi bounded_outputs_;
+  Eigen::MatrixXd markov_b_, step_b_;  // h and S at the bounded outputs' rows, (N_p·k) × m
   Eigen::MatrixXd acc_;           // m × m running sum
   Eigen::VectorXd e_w_;           // √Q e on the weighted outputs (N_p·l_w)
 };
