@@ -2,6 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "app/config_error.h"
 
 namespace b747::app {
 namespace {
@@ -31,6 +37,34 @@ double mean(const aircraft::Commands& u, const std::array<Control, N>& group) {
 template <std::size_t N>
 void add(aircraft::Commands& u, const std::array<Control, N>& group, double delta) {
   for (Control c : group) u[c] += delta;
+}
+
+// The autopilot flies increments around trim, so each trimmed command must lie inside its
+// limits; which trim a scenario gives is known only now, so this is checked here, before the run.
+void require_trim_within_limits(const control::BaselineParams& p, const control::BaselineCommands& trim) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  std::vector<std::string> errors;
+  const auto within = [&](const char* keys, const char* what, double value, double lo, double hi, double unit,
+                          const char* unit_name) {
+    if (lo < value && value < hi) return;
+    char text[200];
+    std::snprintf(text, sizeof text, "controller.baseline: %s: the trimmed %s (%.3g%s) is not inside (%.3g, %.3g)",
+                  keys, what, value / unit, unit_name, lo / unit, hi / unit);
+    errors.emplace_back(text);
+  };
+  within("pitch.elevator_min_deg, pitch.elevator_max_deg", "elevator", trim.elevator_rad,
+         p.pitch.elevator_min_deg * kDeg, p.pitch.elevator_max_deg * kDeg, kDeg, " deg");
+  within("roll.aileron_max_deg", "aileron", trim.aileron_rad, -p.roll.aileron_max_deg * kDeg,
+         p.roll.aileron_max_deg * kDeg, kDeg, " deg");
+  within("yaw.rudder_max_deg", "rudder", trim.rudder_rad, -p.yaw.rudder_max_deg * kDeg, p.yaw.rudder_max_deg * kDeg,
+         kDeg, " deg");
+  within("speed.epr_min, speed.epr_max", "EPR", trim.epr, p.speed.epr_min, p.speed.epr_max, 1.0, "");
+  if (!errors.empty()) throw ConfigError(std::move(errors));
+}
+
+const control::BaselineParams& checked(const control::BaselineParams& params, const aircraft::Commands& trim) {
+  require_trim_within_limits(params, group_commands(trim));
+  return params;
 }
 
 }  // namespace
@@ -65,7 +99,7 @@ control::BaselineInputs baseline_inputs(const aircraft::Outputs& y, const Setpoi
 }
 
 BaselineFlight::BaselineFlight(const control::BaselineParams& params, const aircraft::Commands& trim)
-    : trim_(trim), autopilot_(params, group_commands(trim)), commands_(trim) {}
+    : trim_(trim), autopilot_(checked(params, trim), group_commands(trim)), commands_(trim) {}
 
 const aircraft::Commands& BaselineFlight::step(const aircraft::Outputs& measured,
                                                const Setpoints& refs, double dt_s) {

@@ -57,6 +57,11 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
   const int live_every = live.every_n_ticks(kTick_s);
   const FlightSetup setup = setup_of(scenario, model, options.seed);
   Flight flight(setup);
+  // The baseline needs only the trim, so its limits are checked against it before the log
+  // exists: limits that exclude the trim are a configuration error (exit 2), not a failed run.
+  std::unique_ptr<FlightController> controller, monitored;
+  if (scenario.controller.kind == ControllerKind::baseline)
+    controller = std::make_unique<BaselineController>(**scenario.controller.baseline, flight.trim().u);
 
   RunLog log(options.log_path, LogOptions{.deflate_level = scenario.log.deflate_level});
   log.set_attribute("scenario", options.resolved_yaml);
@@ -67,7 +72,6 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
   const IdentificationCache identification_cache =
       options.use_cache ? IdentificationCache::from_environment() : IdentificationCache({});
   std::unique_ptr<FaultMonitor> monitor;
-  std::unique_ptr<FlightController> controller, monitored;
   flight.set_recorder([&](const TickRecord& r) {
     plant_log.record(r.tick.t_s, r.flight, r.commands);
     if (live.enabled() && r.tick.k % live_every == 0) live.send(r.tick.t_s, r.flight, r.tick.x);
@@ -84,8 +88,6 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
     if (scenario.controller.kind == ControllerKind::spc)
       controller = std::make_unique<SpcFlight>(**scenario.controller.spc, setup, flight.trim(), monitor.get(), &log,
                                                IdentificationSource{&identification_cache, identification_context(scenario)});
-    if (scenario.controller.kind == ControllerKind::baseline)
-      controller = std::make_unique<BaselineController>(**scenario.controller.baseline, flight.trim().u);
     if (monitor) monitored = std::make_unique<MonitoredController>(*monitor, controller.get());
     flight.set_controller(monitored ? monitored.get() : controller.get());
     if (flight.run(scenario.duration_s, options.stop) == LoopEnd::interrupted) {

@@ -18,6 +18,7 @@
 #include "aircraft/sensors.h"
 #include "aircraft/trim.h"
 #include "app/baseline_flight.h"
+#include "app/config_error.h"
 #include "app/config_reader.h"
 #include "app/references.h"
 #include "paper_condition.h"
@@ -201,6 +202,27 @@ TEST(BaselineFlight, EngagedInTrimItCommandsTheTrim) {
     // to rounding: the trim's bank and sideslip are zero to ~1e-16
     for (Control c : aircraft::all_controls()) EXPECT_NEAR(u[c], trim.u[c], 1e-12) << aircraft::name(c);
   }
+}
+
+// The autopilot flies increments around trim: limits that leave the trim outside are the
+// configuration's fault, reported by key, every one at once.
+TEST(BaselineFlight, LimitsThatExcludeTheTrimAreAConfigurationError) {
+  aircraft::Data data = aircraft::make_data(model());
+  const aircraft::TrimResult trim = paper_trim(data);
+  control::BaselineParams narrow = gains();
+  narrow.pitch.elevator_max_deg = trim.u[Control::left_inner_elevator] / kDeg - 0.5;
+  narrow.speed.epr_max = trim.u[Control::engine_1] - 0.05;
+  try {
+    BaselineFlight flight(narrow, trim.u);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.errors().size(), 2u);
+    EXPECT_EQ(e.errors()[0].rfind("controller.baseline: pitch.elevator_min_deg, pitch.elevator_max_deg: the trimmed "
+                                  "elevator", 0), 0u) << e.errors()[0];
+    EXPECT_EQ(e.errors()[1].rfind("controller.baseline: speed.epr_min, speed.epr_max: the trimmed EPR", 0), 0u)
+        << e.errors()[1];
+  }
+  EXPECT_NO_THROW(BaselineFlight(gains(), trim.u));
 }
 
 TEST(BaselineFlight, BankStepOf20DegSettlesWithoutOvershoot) {

@@ -149,5 +149,21 @@ TEST_F(SpcParamsConfig, SwitchProbabilityOfZeroIsRejected) {
                         where, "elevator_lock.excitation_switch_probability[3]: must be in [0.01, 1], got 0")});
 }
 
+// Each outer-loop PID needs a nonempty output range: a zero limit used to pass the reader and
+// stop the run at its start with an internal error (exit 1) instead of exit 2.
+TEST_F(SpcParamsConfig, ZeroBankLimitIsRejected) {
+  Position where;
+  const auto errors = errors_with("  phi_max_rad: 0.44", "  phi_max_rad: 0.0", "phi_max_rad", where);
+  EXPECT_EQ(errors, std::vector<std::string>{located(where, "outer.phi_max_rad: must be > 0")});
+}
+
+TEST_F(SpcParamsConfig, EmptyFlightPathRangeIsRejected) {
+  Position where;
+  const std::string min_line = "  gamma_min_rad: -0.12   # -6.9 deg flight path: the descent to 100 m takes ~90 s\n";
+  const auto errors = errors_with(min_line + "  gamma_max_rad: 0.09",
+                                  "  gamma_min_rad: 0.0\n  gamma_max_rad: 0.0", "gamma_max_rad", where);
+  EXPECT_EQ(errors, std::vector<std::string>{located(where, "outer.gamma_max_rad: must exceed gamma_min_rad")});
+}
+
 }  // namespace
 }  // namespace b747::app

@@ -61,6 +61,19 @@ class CommandLine(TempDirTest):
         self.assertEqual(out.returncode, 2)
         self.assertIn("no_such_key", out.stderr)
 
+    def test_limits_that_exclude_the_trim_exit_2_without_a_log(self):
+        # the trimmed elevator is 0 deg: an upper limit of 0 leaves it no room; and a PID output
+        # range that is empty is rejected by the reader, positioned
+        log = self.dir / "never.h5"
+        baseline = str(ROOT / "scenarios" / "baseline" / "nominal.yaml")
+        out = run(baseline, "-o", str(log), "--set", "controller.baseline.pitch.elevator_max_deg=0")
+        self.assertEqual(out.returncode, 2, out.stderr)
+        self.assertIn("pitch.elevator_max_deg: the trimmed elevator (0 deg) is not inside", out.stderr)
+        self.assertFalse(log.exists())
+        out = run("check", SCENARIO, "--set", "controller.spc.outer.phi_max_rad=0")
+        self.assertEqual(out.returncode, 2, out.stderr)
+        self.assertRegex(out.stderr, r"spc_default\.yaml:\d+:\d+: controller\.spc\.outer\.phi_max_rad: must be > 0")
+
     def test_flies_and_logs(self):
         log = self.dir / "run.h5"
         out = run(SCENARIO, "-o", str(log), "--set", "duration_s=5", "--seed", "7", *SHORT)

@@ -127,6 +127,9 @@ struct BaselineParams {
   }
   template <class C> void check(C& c) const {
     if (!(speed.epr_min < speed.epr_max)) c.fail("speed.epr_max", "must exceed speed.epr_min");
+    if (!(pitch.theta_min_deg < pitch.theta_max_deg)) c.fail("pitch.theta_max_deg", "must exceed pitch.theta_min_deg");
+    if (!(pitch.elevator_min_deg < pitch.elevator_max_deg))
+      c.fail("pitch.elevator_max_deg", "must exceed pitch.elevator_min_deg");
     if (roll.spoiler_deadband_deg >= roll.aileron_max_deg)
       c.fail("roll.spoiler_deadband_deg", "must be below roll.aileron_max_deg");
   }

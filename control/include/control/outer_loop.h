@@ -35,6 +35,12 @@ struct OuterLoopParams {
     v.optional("h_integration_band_m", h_integration_band_m, 0.0, 1.0e4);
     v.optional("h_derivative_filter_s", h_derivative_filter_s, 0.0, 60.0);
   }
+
+  // Each PID needs a nonempty output range.
+  template <class C> void check(C& c) const {
+    if (!(gamma_min_rad < gamma_max_rad)) c.fail("gamma_max_rad", "must exceed gamma_min_rad");
+    if (!(phi_max_rad > 0.0)) c.fail("phi_max_rad", "must be > 0");
+  }
 };
 
 struct OuterLoopCommand {
