@@ -12,7 +12,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("aircraft model: " + what);
+  if (!ok) throw ModelError("aircraft model: " + what);
 }
 
 // The stall shape needs the linear lift line to pass above CL_max at the stall angle, and its
@@ -97,7 +97,12 @@ Model build_model(const AircraftParams& p) {
   m.span_m = p.geometry.span_m;
   m.mac_m = p.geometry.mac_m;
   m.nominal_mass = mass_properties(p.mass);
-  require(m.nominal_mass.inertia_kgm2.determinant() > 0.0, "mass: inertia tensor is not positive");
+  // A rigid body's principal moments are positive and each is at most the sum of the other two.
+  const Eigen::Vector3d principal =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m.nominal_mass.inertia_kgm2, Eigen::EigenvaluesOnly).eigenvalues();
+  require(principal(0) > 0.0 && principal(2) <= principal(0) + principal(1),
+          "mass: the inertia tensor is not a rigid body's (principal moments positive, each at most the sum of the "
+          "other two)");
 
   const SurfaceEffectParams& se = p.aero.surfaces;
   m.approach = body_axis_aero_set(p.aero.approach, se.stabilizer_elevator_tau);

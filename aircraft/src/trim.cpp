@@ -110,8 +110,13 @@ void check_within_limits(const Model& m, const Data& d, const TrimSpec& spec, co
       throw TrimError(os.str());
     }
   }
-  if (fs.alpha_rad > m.alpha_max_rad || fs.alpha_rad < m.alpha_min_rad)
-    throw TrimError("trim alpha " + std::to_string(fs.alpha_rad / kDeg) + " deg is outside the envelope");
+  State xdot{};
+  if (derivatives(m, d, 0.0, c.x.data(), c.u, Gust{}, xdot.data()) == Status::out_of_envelope) {
+    std::ostringstream os;
+    os << "the trimmed state (alpha " << fs.alpha_rad / kDeg << " deg, V " << fs.V_tas_mps << " m/s, h "
+       << fs.h_m << " m) is outside the model's envelope (the aircraft's aero.envelope)";
+    throw TrimError(os.str());
+  }
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "aircraft/model.h"
+#include "aircraft/trim.h"
 #include "app/campaign.h"
 #include "app/commands.h"
 #include "app/config_reader.h"
@@ -139,6 +141,9 @@ int main(int argc, char** argv) {
     return fly_command(fly_args);
   } catch (const ConfigError& e) {
     std::cerr << e.what() << '\n';
+    return to_int(ExitCode::usage);
+  } catch (const b747::aircraft::ModelError& e) {
+    std::cerr << "b747sim: the aircraft configuration is inconsistent: " << e.what() << '\n';
     return to_int(ExitCode::usage);
   } catch (const b747::aircraft::TrimError& e) {
     std::cerr << "b747sim: cannot trim at the initial condition: " << e.what() << '\n';

@@ -251,6 +251,39 @@ TEST(AircraftConfig, TrimFailsClearlyBeyondTheEnvelope) {
   EXPECT_THROW(trim(model(), d, slow), TrimError);
 }
 
+// A state the aerodynamic tables do not cover is refused at trim, not discovered by the first
+// linearisation of the run: V inside the trim's reach but outside the envelope's V range.
+TEST(AircraftConfig, TrimRefusesAStateOutsideTheModelsEnvelope) {
+  AircraftParams p = params();
+  p.aero.envelope.V_max_mps = 90.0;  // the paper's 92.6 m/s trims, but lies beyond
+  const Model m = build_model(p);
+  const Data d = make_data(m);
+  try {
+    trim(m, d, paper_condition());
+    FAIL() << "trimmed outside the envelope";
+  } catch (const TrimError& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the model's envelope"), std::string::npos) << e.what();
+  }
+}
+
+// Parameters within their ranges that make no rigid body are the user's error (ModelError, exit
+// 2), named: principal moments 1e5, 1.9e7, 4.4e7 kg m^2 break the triangle inequality.
+TEST(AircraftConfig, InertiaThatNoRigidBodyHasIsRejected) {
+  AircraftParams p = params();
+  p.mass.Izz_kgm2 = 1e5;
+  try {
+    build_model(p);
+    FAIL() << "accepted";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("mass: the inertia tensor is not a rigid body's"), std::string::npos)
+        << e.what();
+  }
+  p = params();
+  p.mass.Ixz_kgm2 = 0.0;  // nearly a flat plate in the xy plane: still a body
+  p.mass.Izz_kgm2 = 0.999 * (p.mass.Ixx_kgm2 + p.mass.Iyy_kgm2);
+  EXPECT_NO_THROW(build_model(p));
+}
+
 // Each engine sits on CR-2144's thrust line: 10 ft perpendicular distance below the CG at
 // xi = 2.5 deg (b747-data.md §2.3, §9.2).
 TEST(AircraftConfig, EnginesLieOnTheCr2144ThrustLine) {

@@ -400,6 +400,27 @@ TEST(B747Models, SlowGustWithoutCorrelationTimeIsRejected) {
   EXPECT_NE(errors[0].find("models.turbulence_slow_correlation_time_s"), std::string::npos) << errors[0];
 }
 
+// A gust correlation time under the sample time is white noise at 10 Hz, and its Van Loan
+// discretisation is not finite (the run used to stop with an internal error): rejected at the key.
+TEST(B747Models, GustCorrelationTimesUnderTheSampleTimeAreRejected) {
+  std::ifstream in(std::string(B747SIM_SOURCE_DIR) + "/config/fdi.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  for (const std::string key : {"turbulence_correlation_time_s", "turbulence_rate_correlation_time_s"}) {
+    std::string yaml = text.str();
+    const std::size_t at = yaml.find("  " + key + ": ");
+    ASSERT_NE(at, std::string::npos) << key;
+    const std::size_t end = yaml.find('\n', at);
+    yaml.replace(at, end - at, "  " + key + ": 0.05");
+    const std::string path = (std::filesystem::temp_directory_path() / "b747sim_fdi_gust_tau.yaml").string();
+    std::ofstream(path) << yaml;
+    const std::vector<std::string> errors = app::test::config_errors([&] { app::load_config<FdiConfig>(path); });
+    std::filesystem::remove(path);
+    ASSERT_EQ(errors.size(), 1u) << key;
+    EXPECT_NE(errors[0].find("models." + key + ": must be at least sample_time_s"), std::string::npos) << errors[0];
+  }
+}
+
 TEST(B747Models, ConfigLoads) {
   const FdiConfig& c = fdi_config();
   EXPECT_EQ(c.models.sample_time_s, 0.1);

@@ -158,6 +158,9 @@ struct EnvelopeParams {
     v.field("V_min_mps", V_min_mps, 1.0, 200.0);
     v.field("V_max_mps", V_max_mps, 50.0, 400.0);
   }
+  template <class C> void check(C& c) const {
+    if (!(V_min_mps < V_max_mps)) c.fail("V_max_mps", "must exceed V_min_mps");
+  }
 };
 
 struct AeroParams {

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Core>
@@ -92,7 +93,13 @@ struct Model {
   PerControl<Servo> servos;
 };
 
-// Validates and converts; throws std::invalid_argument naming the inconsistent parameter.
+// Parameters that pass their ranges but do not make a consistent aircraft (a user's error).
+class ModelError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Validates and converts; throws ModelError naming the inconsistent parameter.
 Model build_model(const AircraftParams& params);
 
 // The engine index (0..3) of an engine control.

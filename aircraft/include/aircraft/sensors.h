@@ -24,7 +24,7 @@ struct SensorParams {
   template <class V>
   void visit(V& v) {
     v.field("noise_enabled", noise_enabled);
-    v.optional("noise_scale", noise_scale, 0.0, 1.0e6);
+    v.optional("noise_scale", noise_scale, 0.0, 100.0);
   }
 };
 

@@ -67,6 +67,11 @@ struct B747ModelParams {
   void check(C& c) const {
     if (turbulence_slow_std_mps > 0 && !(turbulence_slow_correlation_time_s > 0))
       c.fail("turbulence_slow_correlation_time_s", "must be > 0 with a slow gust (turbulence_slow_std_mps > 0)");
+    // shorter than a sample it is white noise at the filter's rate, and its discretisation fails
+    if (turbulence_correlation_time_s < sample_time_s)
+      c.fail("turbulence_correlation_time_s", "must be at least sample_time_s");
+    if (turbulence_rate_correlation_time_s < sample_time_s)
+      c.fail("turbulence_rate_correlation_time_s", "must be at least sample_time_s");
   }
 };
 
