@@ -53,6 +53,8 @@ std::vector<SpcInput> table_1(InputSetKind kind) {
 
 }  // namespace
 
+int input_set_size(InputSetKind kind) { return static_cast<int>(table_1(kind).size()); }
+
 std::string_view to_string(InputSetKind kind) {
   switch (kind) {
     case InputSetKind::nominal: return "nominal";

@@ -59,8 +59,9 @@ int fly_command(const Arguments& args) {
                 std::string(to_string(run.status)).c_str(), scenario.name.c_str(), run.end_time_s,
                 run.wall_time_s, run.wall_time_s > 0 ? run.end_time_s / run.wall_time_s : 0.0,
                 options.log_path.c_str());
-    if (run.status != RunStatus::completed) std::printf("  %s\n", run.message.c_str());
+    if (run.status != RunStatus::completed && run.status != RunStatus::failed) std::printf("  %s\n", run.message.c_str());
   }
+  if (run.status == RunStatus::failed) std::fprintf(stderr, "%s\n", run.message.c_str());
   if (run.live_send_failures > 0)
     std::fprintf(stderr, "b747sim: %llu of %llu FlightGear frames could not be sent\n",
                  static_cast<unsigned long long>(run.live_send_failures),

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/baseline_flight.h"
+#include "app/config_error.h"
 #include "app/config_writer.h"
 #include "app/fault_monitor.h"
 #include "app/identification_cache.h"
@@ -106,6 +107,11 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
     summary.status = RunStatus::diverged;
     summary.message = e.what();
     summary.exit_code = ExitCode::numerical;
+  } catch (const ConfigError& e) {
+    // found only once the controller meets its data (its identification flights)
+    summary.status = RunStatus::failed;
+    summary.message = e.what();
+    summary.exit_code = ExitCode::usage;
   }
   progress.finish();
   summary.end_time_s = flight.end_time_s();

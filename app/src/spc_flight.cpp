@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/config_error.h"
+
 namespace b747::app {
 namespace {
 
@@ -91,7 +93,14 @@ struct SpcFlight::Mode {
     require_size(p.excitation_amplitude, static_cast<std::size_t>(set.size()), "excitation_amplitude");
     const int samples = static_cast<int>(std::lround(all.identification_s / kControlDt_s)) + p.spc.past_horizon;
     const IdentificationData data = identification_data(source, setup, kind, p, all, samples);
-    spc.initialise(data.u, data.y);
+    try {
+      spc.initialise(data.u, data.y);
+    } catch (const control::SpcDataError& e) {
+      throw ConfigError({"controller.spc." + std::string(to_string(kind)) +
+                         ": its identification data do not determine the predictor (" + e.what() +
+                         "): the excitation must move every input independently (excitation_amplitude, "
+                         "the PRBS switch probability, identification_s)"});
+    }
     Eigen::VectorXd u_min(set.size()), u_max(set.size()), rate_min(set.size()), rate_max(set.size());
     set.limits(*setup.model, kControlDt_s, u_min.data(), u_max.data(), rate_min.data(), rate_max.data());
     spc.set_input_limits(u_min, u_max, rate_min, rate_max);

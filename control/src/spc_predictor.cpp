@@ -259,7 +259,7 @@ bool SpcPredictor::fit(bool initial) {
     }
     growth_ratio_ = late == 0.0 ? 0.0 : early == 0.0 ? inf : late / early;
   }
-  if (initial && !finite) throw std::runtime_error("SpcPredictor: initial factor gives a non-finite Ξ₀");
+  if (initial && !finite) throw SpcDataError("SpcPredictor: initial factor gives a non-finite Ξ₀");
   // The initial fit has no predecessor to fall back on, so only finiteness is required of it.
   const bool grows = params_.growth_guard && growth_ratio_ > params_.growth_ratio_max;
   if (!finite || (grows && !initial)) {

@@ -165,5 +165,29 @@ TEST_F(SpcParamsConfig, EmptyFlightPathRangeIsRejected) {
   EXPECT_EQ(errors, std::vector<std::string>{located(where, "outer.gamma_max_rad: must exceed gamma_min_rad")});
 }
 
+// Lengths the reader cannot check per key: one value per input of the mode's Table 1 set (4 in
+// the nominal mode), and identification samples for each mode's batch factor (p(m + l) + l
+// columns: 227 for p = 20, m = 4). Both used to stop the run with an internal error.
+TEST_F(SpcParamsConfig, ListsSizedForAnotherInputSetAreRejected) {
+  Position where;
+  const auto errors = errors_with("  excitation_amplitude: [0.035, 0.017, 0.035, 0.1]",
+                                  "  excitation_amplitude: [0.035, 0.017]", "excitation_amplitude", where);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("nominal.excitation_amplitude: needs 4 values, one per input of the set, got 2"),
+            std::string::npos)
+      << errors[0];
+}
+
+TEST_F(SpcParamsConfig, IdentificationTooShortForTheRegressorIsRejected) {
+  Position where;
+  const auto errors = errors_with("identification_s: 100 ", "identification_s: 22 ", "identification_s", where);
+  // 220 samples: short of the nominal and elevator-lock modes' 227 and the unanticipated one's 287
+  ASSERT_EQ(errors.size(), 3u);
+  EXPECT_EQ(errors[0], located(where, "identification_s: gives 220 samples; the nominal mode's past horizon of 20 "
+                                      "needs at least 227 (p(m + l) + l)"));
+  EXPECT_NE(errors[2].find("the unanticipated mode's past horizon of 20 needs at least 287"), std::string::npos)
+      << errors[2];
+}
+
 }  // namespace
 }  // namespace b747::app

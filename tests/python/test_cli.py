@@ -1,5 +1,6 @@
 """The b747sim command line as a user and a campaign script meet it: exit codes, --set,
 --seed, check, the log it leaves, and SIGINT in the middle of a run."""
+import os
 import pathlib
 import re
 import shutil
@@ -73,6 +74,17 @@ class CommandLine(TempDirTest):
         out = run("check", SCENARIO, "--set", "controller.spc.outer.phi_max_rad=0")
         self.assertEqual(out.returncode, 2, out.stderr)
         self.assertRegex(out.stderr, r"spc_default\.yaml:\d+:\d+: controller\.spc\.outer\.phi_max_rad: must be > 0")
+
+    def test_identification_data_that_cannot_identify_exit_2_with_a_failed_log(self):
+        # a PRBS that flips every sample is one frequency: the batch factor is singular
+        log = self.dir / "failed.h5"
+        out = run(SCENARIO, "-q", "-o", str(log), "--set", "controller.spc.excitation.switch_probability=1",
+                  "--set", "duration_s=3", *SHORT, env={**os.environ, "B747SIM_CACHE_DIR": "off"})
+        self.assertEqual(out.returncode, 2, out.stderr)
+        self.assertIn("controller.spc.nominal: its identification data do not determine the predictor", out.stderr)
+        with h5py.File(log, "r") as f:
+            self.assertEqual(f.attrs["status"], "failed")
+            self.assertIn("identification data", f.attrs["message"])
 
     def test_flies_and_logs(self):
         log = self.dir / "run.h5"

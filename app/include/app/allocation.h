@@ -15,6 +15,9 @@ namespace b747::app {
 
 enum class InputSetKind { nominal, elevator_lock, unanticipated };
 
+// How many SPC inputs the set of Table 1 has (4, 4, 7).
+int input_set_size(InputSetKind kind);
+
 struct Drive {
   aircraft::Control control;
   double gain;   // control command = trim + gain · input

@@ -3,7 +3,9 @@
 // open-loop identification data of the matching model (Sec. IV).
 #pragma once
 
+#include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "app/allocation.h"
@@ -76,6 +78,45 @@ struct SpcFlightParams {
     v.field("elevator_lock", elevator_lock);
     v.field("unanticipated", unanticipated);
     v.field("reconfiguration", reconfiguration);
+  }
+
+  // What the reader cannot see per key: list lengths that depend on the mode's input set, and
+  // enough identification samples for each mode's batch factor.
+  template <class C> void check(C& c) const {
+    check_mode(c, "nominal", nominal, input_set_size(InputSetKind::nominal));
+    check_mode(c, "elevator_lock", elevator_lock, input_set_size(InputSetKind::elevator_lock));
+    check_mode(c, "unanticipated", unanticipated, input_set_size(InputSetKind::unanticipated));
+  }
+
+ private:
+  template <class C> void check_mode(C& c, const std::string& name, const SpcModeParams& p, int m) const {
+    const int l = static_cast<int>(aircraft::kNumOutputs);
+    const auto sized = [&](const std::vector<double>& v, int n, const char* key, const char* per) {
+      if (static_cast<int>(v.size()) != n)
+        c.fail(name + "." + key, "needs " + std::to_string(n) + " values, one per " + per + ", got " +
+                                     std::to_string(v.size()));
+    };
+    sized(p.excitation_amplitude, m, "excitation_amplitude", "input of the set");
+    sized(p.output_scale, l, "output_scale", "Table 2 output");
+    if (!p.output_min.empty() || !p.output_max.empty()) {
+      sized(p.output_min, l, "output_min", "Table 2 output");
+      sized(p.output_max, l, "output_max", "Table 2 output");
+      for (std::size_t i = 0; i < p.output_min.size() && i < p.output_max.size(); ++i)
+        if (!(p.output_min[i] <= p.output_max[i])) {
+          c.fail(name + ".output_max", "must not be below output_min (entry " + std::to_string(i) + ")");
+          break;
+        }
+    }
+    sized(p.spc.output_weight, l, "spc.output_weight", "Table 2 output");
+    sized(p.spc.input_weight, m, "spc.input_weight", "input of the set");
+    sized(p.spc.input_rate_weight, m, "spc.input_rate_weight", "input of the set");
+    // the batch factor of eq. 11 needs at least as many columns j as its rows p(m + l) + l
+    const long j = std::lround(identification_s / (kTick_s * kTicksPerControlStep));
+    const int rows = p.spc.past_horizon * (m + l) + (p.spc.estimate_offset ? 1 : 0) + l;
+    if (j < rows)
+      c.fail("identification_s", "gives " + std::to_string(j) + " samples; the " + name + " mode's past horizon of " +
+                                     std::to_string(p.spc.past_horizon) + " needs at least " + std::to_string(rows) +
+                                     " (p(m + l) + l)");
   }
 };
 

@@ -26,10 +26,18 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <stdexcept>
 
 #include "control/spc_params.h"
 
 namespace b747::control {
+
+// Data that cannot identify the predictor (not persistently exciting): a property of the data,
+// so of whoever chose them, not a fault of the algorithm.
+class SpcDataError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class SpcPredictor {
  public:
@@ -44,7 +52,8 @@ class SpcPredictor {
   int factor_size() const { return n_; }           // regressor + outputs
 
   // Batch factor of eq. 11 from scaled data u (m × (j+p)), y (l × (j+p)), columns = samples,
-  // by Householder QR (needs j ≥ factor_size()). Sets R, the prior R₀ and N_eff = j.
+  // by Householder QR (needs j ≥ factor_size()). Sets R, the prior R₀ and N_eff = j. Throws
+  // SpcDataError when the data do not determine Ξ₀ (R11 singular: inputs that do not excite).
   void initialise(const Eigen::Ref<const Eigen::MatrixXd>& u, const Eigen::Ref<const Eigen::MatrixXd>& y);
   // From a given lower-triangular factor (n × n) and its effective sample count.
   void initialise_from_factor(const Eigen::Ref<const Eigen::MatrixXd>& R, double effective_samples);
