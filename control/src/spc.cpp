@@ -76,8 +76,7 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
   require((q_w_.array() >= 0.0).all() && (r_w_.array() >= 0.0).all() && (rd_w_.array() >= 0.0).all(),
           "Spc: weights must be >= 0");
 
-  const int nu = nc_ * m_, nx = nu + 1;
-  const int rows = 4 * nu + 1 + 2 * np_ * l_;
+  const int nu = nc_ * m_;
   u_min_ = Eigen::VectorXd::Constant(m_, -kInf);
   u_max_ = Eigen::VectorXd::Constant(m_, kInf);
   du_min_ = Eigen::VectorXd::Constant(m_, -kInf);
@@ -93,32 +92,50 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
   y_free_.setZero(np_ * l_);
   r_s_.setZero(np_ * l_);
   residual_.setZero(np_ * l_);
-  g_.setZero(nx);
-  b_.setZero(rows);
   lo_.setZero(nu);
   hi_.setZero(nu);
   u_s_.setZero(m_);
   u_phys_ = u0_;
   y_plan_phys_.setZero(np_ * l_);
 
+  layout_qp();
+
+  health_.innovation.setZero(l_);
+  health_.input_effect.setZero(m_);
+  health_.limit_fraction.setZero(m_);
+  health_.dead_evidence.setZero(m_);
+  health_.dead.setZero(m_);
+  dead_value_.setZero(m_);
+}
+
+// Sizes and constant parts of the QP for the current output bounds. x = [ū (N_c·m); ε], one
+// slack shared by every output bound, or one per bounded output (slack_per_output: a bound
+// that cannot be kept then does not relax the others).
+void Spc::layout_qp() {
+  const int nu = nc_ * m_, k = static_cast<int>(bounded_outputs_.size());
+  ns_ = params_.slack_per_output && k > 0 ? k : 1;
+  const int nx = nu + ns_, rows = 4 * nu + ns_ + 2 * np_ * k;
+
   // Constant part of the Hessian: R on the N_c moves, S_Δᵀ R^Δ S_Δ (block tridiagonal), ρ₂.
   H_const_.setZero(nx, nx);
-  for (int k = 0; k < nc_; ++k) {
+  for (int c = 0; c < nc_; ++c) {
     for (int i = 0; i < m_; ++i) {
-      const int a = k * m_ + i;
-      H_const_(a, a) = r_w_(i) + (k + 1 < nc_ ? 2.0 : 1.0) * rd_w_(i);
-      if (k + 1 < nc_) {
+      const int a = c * m_ + i;
+      H_const_(a, a) = r_w_(i) + (c + 1 < nc_ ? 2.0 : 1.0) * rd_w_(i);
+      if (c + 1 < nc_) {
         H_const_(a + m_, a) = -rd_w_(i);
         H_const_(a, a + m_) = -rd_w_(i);
       }
     }
   }
-  H_const_(nu, nu) = params.slack_quadratic_weight;
+  for (int s = 0; s < ns_; ++s) H_const_(nu + s, nu + s) = params_.slack_quadratic_weight;
   H_ = H_const_;
+  g_.setZero(nx);
+  g_.tail(ns_).setConstant(params_.slack_linear_weight);
 
   // Rows (eqs. 27-28): u ≤ hi, −u ≤ −lo, S_Δū ≤ Δu_max + E u_prev, −S_Δū ≤ −Δu_min − E u_prev,
-  // −ε ≤ 0, then [G −1] ≤ y_max − y_free, [−G −1] ≤ −y_min + y_free for the bounded outputs
-  // (set_output_limits). Only the output rows change from step to step.
+  // −ε ≤ 0, then [G −E] ≤ y_max − y_free, [−G −E] ≤ −y_min + y_free for the bounded outputs
+  // (E picks each row's slack). Only the output rows change from step to step.
   A_.setZero(rows, nx);
   A_.block(0, 0, nu, nu).setIdentity();
   A_.block(nu, 0, nu, nu) = -Eigen::MatrixXd::Identity(nu, nu);
@@ -130,17 +147,13 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
       A_(3 * nu + a, a - m_) = 1.0;
     }
   }
-  A_(4 * nu, nu) = -1.0;
-  A_.bottomRows(2 * np_ * l_).col(nu).setConstant(-1.0);
-  b_.setConstant(kInf);
-  b_(4 * nu) = 0.0;
-
-  health_.innovation.setZero(l_);
-  health_.input_effect.setZero(m_);
-  health_.limit_fraction.setZero(m_);
-  health_.dead_evidence.setZero(m_);
-  health_.dead.setZero(m_);
-  dead_value_.setZero(m_);
+  for (int s = 0; s < ns_; ++s) A_(4 * nu + s, nu + s) = -1.0;
+  for (int side = 0; side < 2; ++side)
+    for (int r = 0; r < np_; ++r)
+      for (int c = 0; c < k; ++c) A_(4 * nu + ns_ + (side * np_ + r) * k + c, nu + (ns_ > 1 ? c : 0)) = -1.0;
+  b_.setConstant(rows, kInf);
+  b_.segment(4 * nu, ns_).setZero();
+  qp_ = DenseQp(nx, rows, qp_.settings());
 }
 
 void Spc::initialise(const Eigen::Ref<const Eigen::MatrixXd>& u, const Eigen::Ref<const Eigen::MatrixXd>& y) {
@@ -213,9 +226,7 @@ void Spc::set_output_limits(const Eigen::Ref<const Eigen::VectorXd>& y_min,
     if (std::isfinite(y_min_(o)) || std::isfinite(y_max_(o))) bounded.push_back(o);
   bounded_outputs_ = Eigen::Map<const Eigen::VectorXi>(bounded.data(), static_cast<Eigen::Index>(bounded.size()));
   response_.set_bounded_outputs(bounded_outputs_);
-  const int nu = nc_ * m_;
-  A_.bottomRows(2 * np_ * l_).leftCols(nu).setZero();  // the band's zeros, for any row layout
-  qp_ = DenseQp(nu + 1, 4 * nu + 1 + 2 * np_ * static_cast<int>(bounded.size()), qp_.settings());
+  layout_qp();
 }
 
 void Spc::set_applied_input(const Eigen::Ref<const Eigen::VectorXd>& u_applied) {
@@ -325,7 +336,6 @@ void Spc::build_qp() {
   response_.add_gram(H_const_.topLeftCorner(nu, nu), H_.topLeftCorner(nu, nu));
   response_.weighted_gradient(residual_, g_.head(nu));
   g_.head(m_) -= rd_w_.cwiseProduct(u_prev_);
-  g_(nu) = params_.slack_linear_weight;
 
   bound_moves();
   b_.segment(0, nu) = hi_;
@@ -341,7 +351,7 @@ void Spc::build_qp() {
   // side gets b = +∞ and the QP skips its row. G is written by columns (contiguous copies).
   const int k = static_cast<int>(bounded_outputs_.size());
   if (k == 0) return;
-  const int hi0 = 4 * nu + 1, lo0 = hi0 + np_ * k;
+  const int hi0 = 4 * nu + ns_, lo0 = hi0 + np_ * k;
   response_.write_band(1.0, A_.block(hi0, 0, np_ * k, nu));
   response_.write_band(-1.0, A_.block(lo0, 0, np_ * k, nu));
   for (int r = 0; r < np_; ++r)
@@ -366,7 +376,7 @@ void Spc::plan() {
     report_.status = SpcStatus::solved;
     const auto& x = qp_.solution();
     u_s_ = x.head(m_);
-    report_.slack = x(nu);
+    report_.slack = x.tail(ns_).maxCoeff();
     y_plan_phys_ = y_free_;
     response_.add_response(x.head(nu), y_plan_phys_);
   } else {

@@ -228,6 +228,36 @@ TEST(SpcClosedLoop, InfiniteOutputBoundsActLikeBoundsThatNeverBind) {
   EXPECT_GT(on_bound_steps, 50);
 }
 
+// Output 0 is far above a bound set at run time, which the rate limits cannot reach within the
+// horizon's first steps, and output 1's reference lies above its own bound. With one slack for
+// all bounds, output 0's violation lets output 1 pass its bound at no cost; with a slack per
+// output (slack_per_output), output 1 keeps its bound.
+TEST(SpcClosedLoop, APerOutputSlackKeepsTheOtherBoundsWhenOneCannotBeKept) {
+  for (const bool per_output : {false, true}) {
+    SCOPED_TRACE(per_output ? "a slack per output" : "one slack");
+    SpcParams params = loop_params();
+    params.slack_per_output = per_output;
+    Loop loop(loop_plant(0.01), params);
+    const VectorXd rate = VectorXd::Constant(kInputs, 0.05);
+    loop.spc.set_input_limits(loop.u0.array() - 2.0, loop.u0.array() + 2.0, -rate, rate);
+    for (int k = 0; k < 150; ++k) loop.apply(loop.spc.step(loop.measure(), loop.y0 + reference(1.0, 0.0)));
+    VectorXd y_min = VectorXd::Constant(kOutputs, -INFINITY), y_max = VectorXd::Constant(kOutputs, INFINITY);
+    y_max(0) = loop.y0(0) + 0.2;
+    y_max(1) = loop.y0(1) + 0.1;
+    loop.spc.set_output_limits(y_min, y_max);
+    loop.spc.step(loop.measure(), loop.y0 + reference(1.0, 0.5));
+    ASSERT_EQ(loop.spc.report().status, SpcStatus::solved);
+    EXPECT_GT(loop.spc.report().slack, 0.1);  // output 0's bound cannot be kept
+    const VectorXd& plan = loop.spc.predicted_outputs();
+    double over = -INFINITY;  // output 1 beyond its bound, most over the horizon
+    for (int s = 0; s < loop_params().prediction_horizon; ++s) over = std::max(over, plan(s * kOutputs + 1) - y_max(1));
+    if (per_output)
+      EXPECT_LT(over, 1e-6);
+    else
+      EXPECT_GT(over, 1e-3);
+  }
+}
+
 TEST(SpcClosedLoop, RelaxesInputBoundsThatTheRateCannotReachAfterTheyShrink) {
   Loop loop(loop_plant(0.01), loop_params());
   const VectorXd rate = VectorXd::Constant(kInputs, 0.05);

@@ -112,6 +112,7 @@ class Spc {
   const Eigen::VectorXd& run_step(const Eigen::Ref<const Eigen::VectorXd>& y_meas);
   void learn(const Eigen::Ref<const Eigen::VectorXd>& y_scaled);
   void plan();
+  void layout_qp();
   void build_qp();
   void bound_moves();
   void push_sample(const Eigen::Ref<const Eigen::VectorXd>& u_scaled, const Eigen::Ref<const Eigen::VectorXd>& y_scaled);
@@ -126,6 +127,7 @@ class Spc {
   Eigen::VectorXd q_w_;     // Q per scaled unit (l)
   SpcMoveResponse response_;  // ŷ = y_free + G ū and the QP terms of G, from the Markov parameters
   Eigen::VectorXi bounded_outputs_;  // the outputs with a finite y_min or y_max
+  int ns_ = 1;                       // slack variables: 1, or one per bounded output
 
   // scaling
   Eigen::VectorXd u0_, su_, y0_, sy_;

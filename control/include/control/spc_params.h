@@ -31,6 +31,7 @@ struct SpcParams {
   // output units. ρ₁ must exceed the sum of the output-constraint multipliers.
   double slack_linear_weight = 1.0e4;
   double slack_quadratic_weight = 1.0;
+  bool slack_per_output = false;  // one ε per bounded output instead of one for all
 
   // Learning gate: no update while any of the last learning_gate_hold a-priori normalised
   // innovations exceeded learning_gate_innovation (a plant that has just changed must not pull
@@ -70,6 +71,7 @@ struct SpcParams {
     v.field("input_rate_weight", input_rate_weight);
     v.optional("slack_linear_weight", slack_linear_weight, 0.0, 1.0e12);
     v.optional("slack_quadratic_weight", slack_quadratic_weight, 1.0e-9, 1.0e12);
+    v.optional("slack_per_output", slack_per_output);
     v.optional("learning_gate_innovation", learning_gate_innovation, 0.0, 1.0e9);
     v.optional("learning_gate_hold", learning_gate_hold, 1, 100000);
     v.optional("learning_delay", learning_delay, 0, 100000);
