@@ -71,7 +71,10 @@ int fly_command(const Arguments& args) {
 
 int check_command(const Arguments& args) {
   const Scenario scenario = load(args);
-  if (!args.quiet) std::printf("%s: valid scenario '%s'\n", args.scenario_path.c_str(), scenario.name.c_str());
+  check_preflight(scenario);
+  if (!args.quiet)
+    std::printf("%s: valid scenario '%s' (trimmed at its initial condition)\n", args.scenario_path.c_str(),
+                scenario.name.c_str());
   return to_int(ExitCode::completed);
 }
 

@@ -51,6 +51,13 @@ std::string identification_context(const Scenario& s) {
 
 }  // namespace
 
+void check_preflight(const Scenario& scenario) {
+  const aircraft::Model model = aircraft::build_model(*scenario.aircraft);
+  const Flight flight(setup_of(scenario, model, scenario.seed));
+  if (scenario.controller.kind == ControllerKind::baseline)
+    BaselineController(**scenario.controller.baseline, flight.trim().u);
+}
+
 RunSummary fly(const Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const aircraft::Model model = aircraft::build_model(*scenario.aircraft);

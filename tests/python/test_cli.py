@@ -71,6 +71,9 @@ class CommandLine(TempDirTest):
         self.assertEqual(out.returncode, 2, out.stderr)
         self.assertIn("pitch.elevator_max_deg: the trimmed elevator (0 deg) is not inside", out.stderr)
         self.assertFalse(log.exists())
+        out = run("check", baseline, "--set", "controller.baseline.pitch.elevator_max_deg=0")
+        self.assertEqual(out.returncode, 2, out.stderr)  # check trims too
+        self.assertIn("the trimmed elevator (0 deg) is not inside", out.stderr)
         out = run("check", SCENARIO, "--set", "controller.spc.outer.phi_max_rad=0")
         self.assertEqual(out.returncode, 2, out.stderr)
         self.assertRegex(out.stderr, r"spc_default\.yaml:\d+:\d+: controller\.spc\.outer\.phi_max_rad: must be > 0")
