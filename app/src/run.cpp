@@ -56,6 +56,8 @@ void check_preflight(const Scenario& scenario) {
   const Flight flight(setup_of(scenario, model, scenario.seed));
   if (scenario.controller.kind == ControllerKind::baseline)
     BaselineController(**scenario.controller.baseline, flight.trim().u);
+  if (scenario.classifier)
+    FaultMonitor(**scenario.classifier, scenario.turbulence, model, scenario.initial, flight.trim(), nullptr);
 }
 
 RunSummary fly(const Scenario& scenario, const RunOptions& options) {

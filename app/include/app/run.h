@@ -39,8 +39,9 @@ struct RunSummary {
 RunSummary fly(const Scenario& scenario, const RunOptions& options);
 
 // What `b747sim check` adds to decoding: the aircraft is built and trimmed at the initial
-// condition, and a baseline controller's limits are checked against that trim. Throws as fly()
-// does before its first tick (the SPC's identification data are met only when it flies).
+// condition, a baseline controller's limits are checked against that trim, and the classifier's
+// model bank is built there. Throws as fly() does before its first tick (the SPC's
+// identification data are met only when it flies).
 void check_preflight(const Scenario& scenario);
 
 }  // namespace b747::app
