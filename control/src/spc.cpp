@@ -347,7 +347,7 @@ void Spc::build_qp() {
   b_.segment(2 * nu, m_) += u_prev_;
   b_.segment(3 * nu, m_) -= u_prev_;
 
-  // [G −1] ≤ y_max − y_free and [−G −1] ≤ y_free − y_min on the bounded outputs; an unbounded
+  // [G −E] ≤ y_max − y_free and [−G −E] ≤ y_free − y_min on the bounded outputs; an unbounded
   // side gets b = +∞ and the QP skips its row. G is written by columns (contiguous copies).
   const int k = static_cast<int>(bounded_outputs_.size());
   if (k == 0) return;

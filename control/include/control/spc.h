@@ -36,7 +36,7 @@ struct SpcStepReport {
   bool predictor_updated = false;   // eq. 17 ran this step
   bool predictor_rejected = false;  // the new Ξ₀ failed a guard; the last accepted one is used
   bool limits_relaxed = false;      // u bounds widened to what the rate limits can reach
-  double slack = 0.0;               // output-constraint slack ε (scaled units)
+  double slack = 0.0;               // output-constraint slack ε, the largest if one per output (scaled units)
   int input_declared_dead = -1;     // the input the dead-input test declared this step, or −1
 };
 
