@@ -79,7 +79,8 @@ class Spc {
   void reset(const Eigen::Ref<const Eigen::MatrixXd>& u_past, const Eigen::Ref<const Eigen::MatrixXd>& y_past);
 
   // Physical limits. Input bounds and per-sample rate limits (rate_min ≤ 0 ≤ rate_max) are
-  // hard; output bounds are soft (±inf = none, and no QP rows). Settable at run time (e.g. after a fault).
+  // hard; output bounds are soft (±inf = none, and no QP rows). Settable at run time (e.g.
+  // after a fault).
   void set_input_limits(const Eigen::Ref<const Eigen::VectorXd>& u_min, const Eigen::Ref<const Eigen::VectorXd>& u_max,
                         const Eigen::Ref<const Eigen::VectorXd>& rate_min,
                         const Eigen::Ref<const Eigen::VectorXd>& rate_max);
