@@ -64,22 +64,43 @@ std::filesystem::path IdentificationCache::file_for(const std::string& key) cons
 }
 
 std::optional<IdentificationData> IdentificationCache::load(const std::string& key) const {
-  if (!enabled()) return std::nullopt;
+  std::vector<Eigen::MatrixXd> m = read(key, 2);
+  if (m.size() != 2 || m[0].cols() != m[1].cols()) return std::nullopt;
+  return IdentificationData{std::move(m[0]), std::move(m[1])};
+}
+
+bool IdentificationCache::store(const std::string& key, const IdentificationData& data) const {
+  return write(key, {&data.u, &data.y});
+}
+
+std::optional<Eigen::MatrixXd> IdentificationCache::load_factor(const std::string& key) const {
+  std::vector<Eigen::MatrixXd> m = read(key, 1);
+  if (m.size() != 1 || m[0].rows() != m[0].cols()) return std::nullopt;
+  return std::move(m[0]);
+}
+
+bool IdentificationCache::store_factor(const std::string& key, const Eigen::MatrixXd& factor) const {
+  return write(key, {&factor});
+}
+
+std::vector<Eigen::MatrixXd> IdentificationCache::read(const std::string& key, std::size_t count) const {
+  if (!enabled()) return {};
   std::ifstream in(file_for(key), std::ios::binary);
-  if (!in) return std::nullopt;
+  if (!in) return {};
   char magic[sizeof kMagic];
   std::uint64_t key_size = 0;
   if (!in.read(magic, sizeof magic) || std::string(magic, sizeof magic) != std::string(kMagic, sizeof kMagic) ||
       !get(in, key_size) || key_size != key.size())
-    return std::nullopt;
+    return {};
   std::string stored(key_size, '\0');
-  if (!in.read(stored.data(), static_cast<std::streamsize>(key_size)) || stored != key) return std::nullopt;
-  IdentificationData data;
-  if (!get_matrix(in, data.u) || !get_matrix(in, data.y) || data.u.cols() != data.y.cols()) return std::nullopt;
-  return data;
+  if (!in.read(stored.data(), static_cast<std::streamsize>(key_size)) || stored != key) return {};
+  std::vector<Eigen::MatrixXd> matrices(count);
+  for (Eigen::MatrixXd& m : matrices)
+    if (!get_matrix(in, m)) return {};
+  return matrices;
 }
 
-bool IdentificationCache::store(const std::string& key, const IdentificationData& data) const {
+bool IdentificationCache::write(const std::string& key, std::initializer_list<const Eigen::MatrixXd*> matrices) const {
   if (!enabled()) return false;
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
@@ -92,8 +113,7 @@ bool IdentificationCache::store(const std::string& key, const IdentificationData
     out.write(kMagic, sizeof kMagic);
     put(out, static_cast<std::uint64_t>(key.size()));
     out.write(key.data(), static_cast<std::streamsize>(key.size()));
-    put_matrix(out, data.u);
-    put_matrix(out, data.y);
+    for (const Eigen::MatrixXd* m : matrices) put_matrix(out, *m);
     if (!out.flush()) {
       std::filesystem::remove(temporary, ec);
       return false;

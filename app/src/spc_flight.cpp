@@ -62,6 +62,31 @@ IdentificationData identification_data(const IdentificationSource& source, const
   return data;
 }
 
+// The predictor's starting factor depends on the data and on how the mode's SPC reads them.
+std::string factor_key(const std::string& data_key, const SpcModeParams& p) {
+  return data_key + "\npredictor factor: {past_horizon: " + std::to_string(p.spc.past_horizon) +
+         ", estimate_offset: " + std::to_string(p.spc.estimate_offset) + ", output_scale: " +
+         hex_list(p.output_scale) + "}";
+}
+
+// The starting factor of `spc` from the mode's identification data: computed once (a QR of the
+// j × n data matrix, as costly as a few seconds of flight) and cached like the data.
+void initialise_from_identification(control::Spc& spc, const IdentificationSource& source, const FlightSetup& setup,
+                                    InputSetKind kind, const SpcModeParams& p, const SpcFlightParams& all,
+                                    int samples) {
+  const std::string key = factor_key(identification_key(source.context, kind, p, all, samples), p);
+  const double effective_samples = samples - p.spc.past_horizon;
+  if (source.cache)
+    if (std::optional<Eigen::MatrixXd> hit = source.cache->load_factor(key);
+        hit && hit->rows() == spc.predictor().factor_size()) {
+      spc.initialise_from_factor(*hit, effective_samples);
+      return;
+    }
+  const IdentificationData data = identification_data(source, setup, kind, p, all, samples);
+  spc.initialise(data.u, data.y);
+  if (source.cache) source.cache->store_factor(key, spc.predictor().factor());
+}
+
 std::vector<double> zeros(int n) { return std::vector<double>(static_cast<std::size_t>(n), 0.0); }
 
 void require_size(const std::vector<double>& v, std::size_t n, const char* what) {
@@ -92,9 +117,8 @@ struct SpcFlight::Mode {
         u(set.size()) {
     require_size(p.excitation_amplitude, static_cast<std::size_t>(set.size()), "excitation_amplitude");
     const int samples = static_cast<int>(std::lround(all.identification_s / kControlDt_s)) + p.spc.past_horizon;
-    const IdentificationData data = identification_data(source, setup, kind, p, all, samples);
     try {
-      spc.initialise(data.u, data.y);
+      initialise_from_identification(spc, source, setup, kind, p, all, samples);
     } catch (const control::SpcDataError& e) {
       throw ConfigError({"controller.spc." + std::string(to_string(kind)) +
                          ": its identification data do not determine the predictor (" + e.what() +

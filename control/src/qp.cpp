@@ -270,6 +270,8 @@ QpStatus DenseQp::classify_rows(const Eigen::Ref<const Eigen::VectorXd>& b) {
   const double zero_sq = kZeroRowTol * kZeroRowTol * largest;
   // Skipped rows get scaled bound +∞ and weight 0, so the scan sees them as −∞ (or NaN for a
   // non-finite row with b = +∞), never as the most violated row.
+  // 1/‖a_i‖ for every row in one vectorised pass (most rows are kept), then the exceptions.
+  b_scaled_ = norm_sq.cwiseSqrt().cwiseInverse();
   warm_set_conflicts_ = false;
   for (int i = 0; i < m_; ++i) {
     if (b(i) == kInf || norm_sq(i) <= zero_sq) {
@@ -281,7 +283,7 @@ QpStatus DenseQp::classify_rows(const Eigen::Ref<const Eigen::VectorXd>& b) {
     } else if (b(i) == -kInf) {
       return QpStatus::infeasible;
     } else {
-      norm_sq(i) = 1.0 / std::sqrt(norm_sq(i));
+      norm_sq(i) = b_scaled_(i);
       b_scaled_(i) = b(i) * norm_sq(i);
     }
   }
@@ -318,7 +320,20 @@ void DenseQp::load_warm_start(const Eigen::Ref<const Eigen::VectorXd>& g,
 
 bool DenseQp::project_row(const Eigen::Ref<const Eigen::MatrixXd>& A, int row) {
   a_row_ = A.row(row).transpose();
-  d_.noalias() = J_.transpose() * a_row_;
+  // A bound or a rate row has one or two nonzeros: Jᵀa is then that many rows of J, scaled and
+  // summed, which is what the dense product computes too (its other terms are exact zeros).
+  int nonzero[2], count = 0;
+  for (int k = 0; k < n_ && count <= 2; ++k)
+    if (a_row_(k) != 0.0) {
+      if (count < 2) nonzero[count] = k;
+      ++count;
+    }
+  if (count <= 2) {
+    d_.setZero();
+    for (int c = 0; c < count; ++c) d_ += a_row_(nonzero[c]) * J_.row(nonzero[c]).transpose();
+  } else {
+    d_.noalias() = J_.transpose() * a_row_;
+  }
   const double d2_sq = d_.tail(n_ - q_).squaredNorm();
   return d2_sq > kDependenceTol * kDependenceTol * d_.squaredNorm();
 }

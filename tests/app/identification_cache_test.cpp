@@ -56,6 +56,22 @@ TEST_F(CacheTest, StoredSetComesBackBitForBit) {
   EXPECT_EQ(only_file().extension(), ".bin");
 }
 
+TEST_F(CacheTest, StoredFactorComesBackBitForBit) {
+  const IdentificationCache cache(dir_);
+  const Eigen::MatrixXd factor = data().y.leftCols(7);  // any square matrix
+  EXPECT_FALSE(cache.load_factor("factor").has_value());
+  ASSERT_TRUE(cache.store_factor("factor", factor));
+  const auto hit = cache.load_factor("factor");
+  ASSERT_TRUE(hit.has_value());
+  ASSERT_EQ(hit->rows(), 7);
+  ASSERT_EQ(hit->cols(), 7);
+  EXPECT_EQ(std::memcmp(hit->data(), factor.data(), sizeof(double) * 49), 0);
+  // a data set is not a factor, nor a factor a data set, whatever their keys
+  ASSERT_TRUE(cache.store("data", data()));
+  EXPECT_FALSE(cache.load_factor("data").has_value());
+  EXPECT_FALSE(cache.load("factor").has_value());
+}
+
 TEST_F(CacheTest, AnotherKeyIsAMissEvenInTheSameFile) {
   const IdentificationCache cache(dir_);
   ASSERT_TRUE(cache.store("key one", data()));

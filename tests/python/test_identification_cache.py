@@ -1,6 +1,8 @@
-"""The SPC's identification data cache (app/include/app/identification_cache.h): the first run
-flies the identification flight and stores it, the second reads it, and both write the same
-log as a run with --no-cache (the cache changes the cost, never the result)."""
+"""The SPC's identification cache (app/include/app/identification_cache.h): the first run flies
+the identification flight and stores its data and the predictor's starting factor, the second
+reads the factor, and both write the same log as a run with --no-cache (the cache changes the
+cost, never the result). A setting that changes only how the SPC reads the data (its output
+scales) gets a factor of its own from the stored data."""
 import os
 import pathlib
 import subprocess
@@ -25,15 +27,23 @@ class IdentificationCache(unittest.TestCase):
                 self.assertEqual(out.returncode, 0, out.stderr)
                 return log.read_bytes()
 
+            def stored():
+                return {f: f.stat().st_mtime_ns for f in (tmp / "cache").glob("id-*.bin")}
+
             first = fly("first")
-            stored = sorted((tmp / "cache").glob("id-*.bin"))
-            self.assertEqual(len(stored), 1)
-            mtime = stored[0].stat().st_mtime_ns
+            after_first = stored()
+            self.assertEqual(len(after_first), 2)  # the data and the factor
             second = fly("second")
-            self.assertEqual(stored[0].stat().st_mtime_ns, mtime)  # read, not rewritten
+            self.assertEqual(stored(), after_first)  # read, not rewritten
             flown = fly("flown", "--no-cache")
             self.assertEqual(first, second)
             self.assertEqual(first, flown)
+
+            scale = "controller.spc.nominal.output_scale=[0.0175,0.0175,0.0175,2.0,0.0175,0.0175,10.0]"
+            rescaled = fly("rescaled", "--set", scale)
+            self.assertEqual(len(stored()), 3)  # one more factor, the same data
+            self.assertEqual(rescaled, fly("rescaled_flown", "--set", scale, "--no-cache"))
+            self.assertNotEqual(rescaled, first)
 
 
 if __name__ == "__main__":
