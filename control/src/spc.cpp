@@ -50,7 +50,7 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
       q_(num_inputs + num_outputs),
       params_(params),
       predictor_(num_inputs, num_outputs, params),
-      qp_(params.control_horizon * num_inputs + 1, 4 * params.control_horizon * num_inputs + 1, qp_settings),
+      qp_settings_(qp_settings),
       q_w_(scaled_output_weight(num_outputs, params, op)),
       response_(num_inputs, num_outputs, params.prediction_horizon, params.control_horizon, q_w_),
       dead_test_(num_inputs, num_outputs, params.past_horizon, std::max(params.dead_input_window, 1)) {
@@ -96,9 +96,6 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
   hi_.setZero(nu);
   u_s_.setZero(m_);
   u_phys_ = u0_;
-  y_plan_phys_.setZero(np_ * l_);
-
-  layout_qp();
 
   health_.innovation.setZero(l_);
   health_.input_effect.setZero(m_);
@@ -106,54 +103,78 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
   health_.dead_evidence.setZero(m_);
   health_.dead.setZero(m_);
   dead_value_.setZero(m_);
+  live_ = Eigen::VectorXi::LinSpaced(m_, 0, m_ - 1);
+  m_live_ = m_;
+  allocate_qp();
 }
 
-// Sizes and constant parts of the QP for the current output bounds. x = [ū (N_c·m); ε], one
-// slack shared by every output bound, or one per bounded output (slack_per_output: a bound
-// that cannot be kept then does not relax the others).
-void Spc::layout_qp() {
+// Buffers for the largest QP (every input live) and a solver per number of dead inputs the
+// test may declare, so that a declaration changes the QP without allocating.
+void Spc::allocate_qp() {
   const int nu = nc_ * m_, k = static_cast<int>(bounded_outputs_.size());
   ns_ = params_.slack_per_output && k > 0 ? k : 1;
   const int nx = nu + ns_, rows = 4 * nu + ns_ + 2 * np_ * k;
+  H_const_.setZero(nx, nx);
+  H_.setZero(nx, nx);
+  g_.setZero(nx);
+  A_.setZero(rows, nx);
+  b_.setZero(rows);
+  qps_.clear();
+  const int max_dead = params_.dead_input_window > 0 ? std::min(params_.dead_input_max, m_) : 0;
+  for (int dead = 0; dead <= max_dead; ++dead) {
+    const int live_moves = nc_ * (m_ - dead);
+    qps_.emplace_back(live_moves + ns_, 4 * live_moves + ns_ + 2 * np_ * k, qp_settings_);
+  }
+  layout_qp();
+}
+
+// Constant parts of the QP for the live inputs and the output bounds. x = [ū (N_c·m_live); ε],
+// one slack shared by every output bound, or one per bounded output (slack_per_output: a bound
+// that cannot be kept then does not relax the others). A dead input has no moves: it is held.
+void Spc::layout_qp() {
+  const int ml = m_live_, nu = nc_ * ml, k = static_cast<int>(bounded_outputs_.size());
+  const int nx = nu + ns_, rows = 4 * nu + ns_ + 2 * np_ * k;
 
   // Constant part of the Hessian: R on the N_c moves, S_Δᵀ R^Δ S_Δ (block tridiagonal), ρ₂.
-  H_const_.setZero(nx, nx);
+  auto H0 = H_const_.topLeftCorner(nx, nx);
+  H0.setZero();
   for (int c = 0; c < nc_; ++c) {
-    for (int i = 0; i < m_; ++i) {
-      const int a = c * m_ + i;
-      H_const_(a, a) = r_w_(i) + (c + 1 < nc_ ? 2.0 : 1.0) * rd_w_(i);
+    for (int j = 0; j < ml; ++j) {
+      const int a = c * ml + j, i = live_(j);
+      H0(a, a) = r_w_(i) + (c + 1 < nc_ ? 2.0 : 1.0) * rd_w_(i);
       if (c + 1 < nc_) {
-        H_const_(a + m_, a) = -rd_w_(i);
-        H_const_(a, a + m_) = -rd_w_(i);
+        H0(a + ml, a) = -rd_w_(i);
+        H0(a, a + ml) = -rd_w_(i);
       }
     }
   }
-  for (int s = 0; s < ns_; ++s) H_const_(nu + s, nu + s) = params_.slack_quadratic_weight;
-  H_ = H_const_;
-  g_.setZero(nx);
-  g_.tail(ns_).setConstant(params_.slack_linear_weight);
+  for (int s = 0; s < ns_; ++s) H0(nu + s, nu + s) = params_.slack_quadratic_weight;
+  H_.topLeftCorner(nx, nx) = H0;
+  g_.head(nu).setZero();
+  g_.segment(nu, ns_).setConstant(params_.slack_linear_weight);
 
   // Rows (eqs. 27-28): u ≤ hi, −u ≤ −lo, S_Δū ≤ Δu_max + E u_prev, −S_Δū ≤ −Δu_min − E u_prev,
   // −ε ≤ 0, then [G −E] ≤ y_max − y_free, [−G −E] ≤ −y_min + y_free for the bounded outputs
   // (E picks each row's slack). Only the output rows change from step to step.
-  A_.setZero(rows, nx);
-  A_.block(0, 0, nu, nu).setIdentity();
-  A_.block(nu, 0, nu, nu) = -Eigen::MatrixXd::Identity(nu, nu);
+  auto A = A_.topLeftCorner(rows, nx);
+  A.setZero();
   for (int a = 0; a < nu; ++a) {
-    A_(2 * nu + a, a) = 1.0;
-    A_(3 * nu + a, a) = -1.0;
-    if (a >= m_) {
-      A_(2 * nu + a, a - m_) = -1.0;
-      A_(3 * nu + a, a - m_) = 1.0;
+    A(a, a) = 1.0;
+    A(nu + a, a) = -1.0;
+    A(2 * nu + a, a) = 1.0;
+    A(3 * nu + a, a) = -1.0;
+    if (a >= ml) {
+      A(2 * nu + a, a - ml) = -1.0;
+      A(3 * nu + a, a - ml) = 1.0;
     }
   }
-  for (int s = 0; s < ns_; ++s) A_(4 * nu + s, nu + s) = -1.0;
+  for (int s = 0; s < ns_; ++s) A(4 * nu + s, nu + s) = -1.0;
   for (int side = 0; side < 2; ++side)
     for (int r = 0; r < np_; ++r)
-      for (int c = 0; c < k; ++c) A_(4 * nu + ns_ + (side * np_ + r) * k + c, nu + (ns_ > 1 ? c : 0)) = -1.0;
-  b_.setConstant(rows, kInf);
+      for (int c = 0; c < k; ++c) A(4 * nu + ns_ + (side * np_ + r) * k + c, nu + (ns_ > 1 ? c : 0)) = -1.0;
+  b_.head(rows).setConstant(kInf);
   b_.segment(4 * nu, ns_).setZero();
-  qp_ = DenseQp(nx, rows, qp_.settings());
+  response_.set_live_inputs(live_.head(ml));
 }
 
 void Spc::initialise(const Eigen::Ref<const Eigen::MatrixXd>& u, const Eigen::Ref<const Eigen::MatrixXd>& y) {
@@ -179,7 +200,10 @@ void Spc::reset() {
   dead_test_armed_ = false;
   health_.dead.setZero();
   dead_test_.clear();
-  qp_.clear_warm_start();
+  live_ = Eigen::VectorXi::LinSpaced(m_, 0, m_ - 1);
+  m_live_ = m_;
+  layout_qp();
+  for (DenseQp& qp : qps_) qp.clear_warm_start();
 }
 
 void Spc::reset(const Eigen::Ref<const Eigen::MatrixXd>& u_past, const Eigen::Ref<const Eigen::MatrixXd>& y_past) {
@@ -226,7 +250,7 @@ void Spc::set_output_limits(const Eigen::Ref<const Eigen::VectorXd>& y_min,
     if (std::isfinite(y_min_(o)) || std::isfinite(y_max_(o))) bounded.push_back(o);
   bounded_outputs_ = Eigen::Map<const Eigen::VectorXi>(bounded.data(), static_cast<Eigen::Index>(bounded.size()));
   response_.set_bounded_outputs(bounded_outputs_);
-  layout_qp();
+  allocate_qp();
 }
 
 void Spc::set_applied_input(const Eigen::Ref<const Eigen::VectorXd>& u_applied) {
@@ -287,9 +311,17 @@ void Spc::test_dead_inputs(const Eigen::Ref<const Eigen::VectorXd>& innovation) 
   dead_test_.clear();
 }
 
-// From now on input i is c in the regressor (where the data say it sits) and in every move.
+// From now on input i is c in the regressor (where the data say it sits) and over the horizon:
+// it leaves the QP's variables.
 void Spc::hold_dead_input(int i, double value) {
-  health_.dead(i) = 1;
+  if (!health_.dead(i)) {
+    health_.dead(i) = 1;
+    m_live_ = 0;
+    for (int k = 0; k < m_; ++k)
+      if (!health_.dead(k)) live_(m_live_++) = k;
+    layout_qp();
+    qp().clear_warm_start();
+  }
   dead_value_(i) = value;
   for (int s = 0; s < p_; ++s) hist_(s * q_ + i) = value;
   u_prev_(i) = value;
@@ -312,40 +344,40 @@ void Spc::push_sample(const Eigen::Ref<const Eigen::VectorXd>& u_scaled,
 void Spc::bound_moves() {
   report_.limits_relaxed = false;
   for (int k = 0; k < nc_; ++k)
-    for (int i = 0; i < m_; ++i) {
-      if (health_.dead(i)) {
-        lo_(k * m_ + i) = hi_(k * m_ + i) = dead_value_(i);
-        continue;
-      }
+    for (int j = 0; j < m_live_; ++j) {
+      const int i = live_(j);
       const double reach_lo = u_prev_(i) + (k + 1) * du_min_(i);
       const double reach_hi = u_prev_(i) + (k + 1) * du_max_(i);
       const double lo = std::min(u_min_(i), reach_hi);
       const double hi = std::max(u_max_(i), reach_lo);
       if (lo < u_min_(i) || hi > u_max_(i)) report_.limits_relaxed = true;
-      lo_(k * m_ + i) = lo;
-      hi_(k * m_ + i) = hi;
+      lo_(k * m_live_ + j) = lo;
+      hi_(k * m_live_ + j) = hi;
     }
   if (report_.limits_relaxed) ++health_.relaxed_limits;
 }
 
 void Spc::build_qp() {
-  const int nu = nc_ * m_;
+  const int ml = m_live_, nu = nc_ * ml;
   response_.set_markov(predictor_.markov());
+  // A dead input is held at its value over the horizon: its response is part of the free one.
+  for (int i = 0; i < m_; ++i)
+    if (health_.dead(i)) y_free_ += dead_value_(i) * response_.step_response().col(i);
   residual_ = y_free_ - r_s_;
   // eq. 23 in ½xᵀHx + gᵀx form; DenseQp reads the lower triangle of H.
   response_.add_gram(H_const_.topLeftCorner(nu, nu), H_.topLeftCorner(nu, nu));
   response_.weighted_gradient(residual_, g_.head(nu));
-  g_.head(m_) -= rd_w_.cwiseProduct(u_prev_);
+  for (int j = 0; j < ml; ++j) g_(j) -= rd_w_(live_(j)) * u_prev_(live_(j));
 
   bound_moves();
-  b_.segment(0, nu) = hi_;
-  b_.segment(nu, nu) = -lo_;
-  for (int k = 0; k < nc_; ++k) {
-    b_.segment(2 * nu + k * m_, m_) = du_max_;
-    b_.segment(3 * nu + k * m_, m_) = -du_min_;
-  }
-  b_.segment(2 * nu, m_) += u_prev_;
-  b_.segment(3 * nu, m_) -= u_prev_;
+  b_.segment(0, nu) = hi_.head(nu);
+  b_.segment(nu, nu) = -lo_.head(nu);
+  for (int k = 0; k < nc_; ++k)
+    for (int j = 0; j < ml; ++j) {
+      const int i = live_(j);
+      b_(2 * nu + k * ml + j) = du_max_(i) + (k == 0 ? u_prev_(i) : 0.0);
+      b_(3 * nu + k * ml + j) = -du_min_(i) - (k == 0 ? u_prev_(i) : 0.0);
+    }
 
   // [G −E] ≤ y_max − y_free and [−G −E] ≤ y_free − y_min on the bounded outputs; an unbounded
   // side gets b = +∞ and the QP skips its row. G is written by columns (contiguous copies).
@@ -367,30 +399,35 @@ void Spc::plan() {
   window_.segment((p_ - 1) * q_ + m_, l_) = y_s_;
   predictor_.free_response(window_, y_free_);
   build_qp();
-  const int rows = qp_.num_constraints();
-  const QpStatus status = qp_.solve(H_, g_, A_.topRows(rows), b_.head(rows));
+  DenseQp& qp = this->qp();
+  const int nx = qp.num_variables(), rows = qp.num_constraints();
+  const QpStatus status = qp.solve(H_.topLeftCorner(nx, nx), g_.head(nx), A_.topLeftCorner(rows, nx), b_.head(rows));
   report_.qp_status = status;
-  report_.qp_iterations = qp_.iterations();
-  const int nu = nc_ * m_;
+  report_.qp_iterations = qp.iterations();
   if (status == QpStatus::solved) {
     report_.status = SpcStatus::solved;
-    const auto& x = qp_.solution();
-    u_s_ = x.head(m_);
+    const auto& x = qp.solution();
+    for (int j = 0; j < m_live_; ++j) u_s_(live_(j)) = x(j);
     report_.slack = x.tail(ns_).maxCoeff();
-    y_plan_phys_ = y_free_;
-    response_.add_response(x.head(nu), y_plan_phys_);
   } else {
     report_.status = SpcStatus::held_last_input;
     report_.slack = 0.0;
     ++health_.qp_failures;
-    u_s_ = u_prev_.cwiseMax(lo_.head(m_)).cwiseMin(hi_.head(m_));
-    // u_s held from t on: ŷ_{t+r} = y_free + S_r u_s.
-    y_plan_phys_ = y_free_;
-    for (int r = 0; r < np_; ++r)
-      y_plan_phys_.segment(r * l_, l_).noalias() += response_.step_response().middleRows(r * l_, l_) * u_s_;
+    for (int j = 0; j < m_live_; ++j) u_s_(live_(j)) = std::clamp(u_prev_(live_(j)), lo_(j), hi_(j));
   }
-  for (int r = 0; r < np_; ++r)
-    y_plan_phys_.segment(r * l_, l_) = y0_ + sy_.cwiseProduct(y_plan_phys_.segment(r * l_, l_));
+}
+
+Eigen::VectorXd Spc::predicted_outputs() const {
+  Eigen::VectorXd y = y_free_;  // with the dead inputs' response
+  if (report_.status == SpcStatus::solved) {
+    const DenseQp& qp = qps_[static_cast<std::size_t>(m_ - m_live_)];
+    response_.add_response(qp.solution().head(qp.num_variables() - ns_), y);
+  } else {
+    // u_s held from t on: ŷ_{t+r} = y_free + S_r u_s.
+    for (int j = 0; j < m_live_; ++j) y += u_s_(live_(j)) * response_.step_response().col(live_(j));
+  }
+  for (int r = 0; r < np_; ++r) y.segment(r * l_, l_) = y0_ + sy_.cwiseProduct(y.segment(r * l_, l_));
+  return y;
 }
 
 void Spc::note_limit_usage() {

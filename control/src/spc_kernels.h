@@ -37,6 +37,10 @@ void rotate_pair(double* u, double* v, Eigen::Index count, double c, double s, d
 // at `L` (column stride ls).
 void solve_lower_transposed(const double* L, Eigen::Index ls, double* x, Eigen::Index xs, int n, int rhs);
 
+// Whether every entry is finite: 0·x is 0 for a finite x and NaN otherwise, so one vectorised
+// sum checks the whole matrix (Eigen's allFinite tests entry by entry).
+inline bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& m) { return (m.array() * 0.0).sum() == 0.0; }
+
 // Which build of the kernels runs here (true: AVX2).
 bool wide_kernels();
 

@@ -9,7 +9,7 @@ namespace b747::control {
 
 SpcMoveResponse::SpcMoveResponse(int num_inputs, int num_outputs, int prediction_horizon, int control_horizon,
                                  const Eigen::Ref<const Eigen::VectorXd>& output_weight)
-    : m_(num_inputs), l_(num_outputs), np_(prediction_horizon), nc_(control_horizon) {
+    : m_(num_inputs), l_(num_outputs), np_(prediction_horizon), nc_(control_horizon), m_live_(num_inputs) {
   if (m_ < 1 || l_ < 1 || nc_ < 1 || nc_ > np_ || output_weight.size() != l_ || (output_weight.array() < 0.0).any())
     throw std::invalid_argument("SpcMoveResponse: need m, l >= 1, 1 <= N_c <= N_p, l weights >= 0");
   lw_ = static_cast<int>((output_weight.array() > 0.0).count());
@@ -20,6 +20,7 @@ SpcMoveResponse::SpcMoveResponse(int num_inputs, int num_outputs, int prediction
       weighted_outputs_(k) = o;
       sqrt_q_(k++) = std::sqrt(output_weight(o));
     }
+  live_inputs_ = Eigen::VectorXi::LinSpaced(m_, 0, m_ - 1);
   markov_.setZero(np_ * l_, m_);
   step_.setZero(np_ * l_, m_);
   markov_w_.setZero(np_ * lw_, m_);
@@ -28,6 +29,13 @@ SpcMoveResponse::SpcMoveResponse(int num_inputs, int num_outputs, int prediction
   step_wt_.setZero(detail::padded_rows(m_), np_ * lw_);
   acc_.setZero(m_, m_);
   e_w_.setZero(np_ * lw_);
+}
+
+void SpcMoveResponse::set_live_inputs(const Eigen::Ref<const Eigen::VectorXi>& inputs) {
+  if (inputs.size() > m_ || (inputs.array() < 0).any() || (inputs.array() >= m_).any())
+    throw std::invalid_argument("SpcMoveResponse::set_live_inputs: at most m inputs in [0, m)");
+  m_live_ = static_cast<int>(inputs.size());
+  live_inputs_.head(m_live_) = inputs;
 }
 
 void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov) {
@@ -40,6 +48,10 @@ void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov
     double* S = &step_(0, c);
     for (int i = 0; i < l_; ++i) S[i] = h[i] = h_in[i];
     for (int i = l_; i < np_ * l_; ++i) S[i] = S[i - l_] + (h[i] = h_in[i]);
+  }
+  for (int c = 0; c < m_live_; ++c) {
+    const double* h = &markov_(0, live_inputs_(c));
+    const double* S = &step_(0, live_inputs_(c));
     for (int d = 0; d < np_; ++d)
       for (int k = 0; k < lw_; ++k) {
         const int from = d * l_ + weighted_outputs_(k), to = d * lw_ + k;
@@ -51,27 +63,28 @@ void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov
 }
 
 void SpcMoveResponse::add_gram(const Eigen::Ref<const Eigen::MatrixXd>& H0, Eigen::Ref<Eigen::MatrixXd> H) {
-  const int free = nc_ - 1;
+  const int free = nc_ - 1, m = m_live_;
+  auto acc = acc_.topLeftCorner(m, m);
   const Eigen::Index ts = markov_wt_.outerStride(), ws = markov_w_.outerStride();
   // Free moves k ≥ j, lag s = k − j: Σ_{d ≤ N_p−k} h_dᵀ Q h_{d+s}, summed from the largest k (the
   // shortest sum) down, each k adding the terms its shorter neighbour did not have.
   for (int s = 0; s < free; ++s) {
-    acc_.setZero();
+    acc.setZero();
     int done = 0;  // terms d = 1 … done are in acc_
     for (int k = free - 1; k >= s; --k) {
       const int n = np_ - k, j = k - s;
       detail::panel_product(markov_wt_.data() + done * lw_ * ts, ts, markov_w_.data() + (done + s) * lw_, ws,
-                                  (n - done) * lw_, acc_, true);
+                                  (n - done) * lw_, acc, true);
       done = n;
-      H.block(k * m_, j * m_, m_, m_) = H0.block(k * m_, j * m_, m_, m_) + acc_;
+      H.block(k * m, j * m, m, m) = H0.block(k * m, j * m, m, m) + acc;
     }
   }
   // The held move against each move j: Σ_{d ≤ N_p−N_c+1} S_dᵀ Q X_{d+N_c−1−j}.
   const int k = free, n = np_ - free;
   for (int j = 0; j <= free; ++j) {
     const Eigen::MatrixXd& x_w = j < free ? markov_w_ : step_w_;
-    detail::panel_product(step_wt_.data(), ts, x_w.data() + (k - j) * lw_, ws, n * lw_, acc_, false);
-    H.block(k * m_, j * m_, m_, m_) = H0.block(k * m_, j * m_, m_, m_) + acc_;
+    detail::panel_product(step_wt_.data(), ts, x_w.data() + (k - j) * lw_, ws, n * lw_, acc, false);
+    H.block(k * m, j * m, m, m) = H0.block(k * m, j * m, m, m) + acc;
   }
 }
 
@@ -82,13 +95,14 @@ void SpcMoveResponse::weighted_gradient(const Eigen::Ref<const Eigen::VectorXd>&
   for (int j = 0; j < nc_; ++j) {
     const Eigen::MatrixXd& x_wt = j + 1 < nc_ ? markov_wt_ : step_wt_;
     detail::panel_product(x_wt.data(), x_wt.outerStride(), e_w_.data() + j * lw_, e_w_.size(), (np_ - j) * lw_,
-                          g.segment(j * m_, m_), false);
+                          g.segment(j * m_live_, m_live_), false);
   }
 }
 
 void SpcMoveResponse::add_response(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y) const {
   for (int j = 0; j < nc_; ++j)
-    y.segment(j * l_, (np_ - j) * l_).noalias() += full(j + 1 == nc_).topRows((np_ - j) * l_) * x.segment(j * m_, m_);
+    for (int i = 0; i < m_live_; ++i)
+      y.segment(j * l_, (np_ - j) * l_) += full(j + 1 == nc_).col(live_inputs_(i)).head((np_ - j) * l_) * x(j * m_live_ + i);
 }
 
 void SpcMoveResponse::set_bounded_outputs(const Eigen::Ref<const Eigen::VectorXi>& outputs) {
@@ -102,22 +116,22 @@ void SpcMoveResponse::set_bounded_outputs(const Eigen::Ref<const Eigen::VectorXi
 
 void SpcMoveResponse::gather_bounded_rows() {
   const int k = static_cast<int>(bounded_outputs_.size());
-  for (int c = 0; c < m_; ++c)
+  for (int c = 0; c < m_live_; ++c)
     for (int d = 0; d < np_; ++d)
       for (int o = 0; o < k; ++o) {
-        markov_b_(d * k + o, c) = markov_(d * l_ + bounded_outputs_(o), c);
-        step_b_(d * k + o, c) = step_(d * l_ + bounded_outputs_(o), c);
+        markov_b_(d * k + o, c) = markov_(d * l_ + bounded_outputs_(o), live_inputs_(c));
+        step_b_(d * k + o, c) = step_(d * l_ + bounded_outputs_(o), live_inputs_(c));
       }
 }
 
 void SpcMoveResponse::write_band(double sign, Eigen::Ref<Eigen::MatrixXd> out) const {
   const int k = static_cast<int>(bounded_outputs_.size());
-  if (out.rows() != np_ * k || out.cols() != nc_ * m_)
-    throw std::invalid_argument("SpcMoveResponse::write_band: out is (N_p·k) × (N_c·m)");
+  if (out.rows() != np_ * k || out.cols() != nc_ * m_live_)
+    throw std::invalid_argument("SpcMoveResponse::write_band: out is (N_p·k) × (N_c·m_live)");
   for (int j = 0; j < nc_; ++j) {
     const Eigen::MatrixXd& x = j + 1 == nc_ ? step_b_ : markov_b_;
     const int len = (np_ - j) * k;
-    for (int i = 0; i < m_; ++i) out.col(j * m_ + i).segment(j * k, len) = sign * x.col(i).head(len);
+    for (int i = 0; i < m_live_; ++i) out.col(j * m_live_ + i).segment(j * k, len) = sign * x.col(i).head(len);
   }
 }
 

@@ -242,11 +242,11 @@ bool SpcPredictor::fit(bool initial) {
   refresh_diag_health();
   // The recursive Ξ₀ cannot recover from a non-finite value (a singular R11 on the way); the
   // direct solve can, once R11 is regular again.
-  if (initial || !xiT_.allFinite()) solve_xi();
-  bool finite = xiT_.allFinite();
+  if (initial || !detail::all_finite(xiT_)) solve_xi();
+  bool finite = detail::all_finite(xiT_);
   if (finite) {
     markov_from(xiT_);
-    finite = markov_candidate_.allFinite();
+    finite = detail::all_finite(markov_candidate_);
   }
   constexpr double inf = std::numeric_limits<double>::infinity();
   growth_ratio_ = inf;

@@ -180,7 +180,7 @@ TEST(SpcClosedLoop, ThePlanKeepsEveryOutputBoundUpToTheSlack) {
     ASSERT_EQ(report.status, SpcStatus::solved) << k;
     if (report.slack > 1e-9) ++slack_steps;
     const double allowed = 2.0 * report.slack + 1e-8;  // slack in scaled units, y_scale 2
-    const VectorXd& plan = loop.spc.predicted_outputs();
+    const VectorXd plan = loop.spc.predicted_outputs();
     double closest = INFINITY;
     for (int s = 0; s < np; ++s) {
       const VectorXd y_s = plan.segment(s * kOutputs, kOutputs);
@@ -219,7 +219,7 @@ TEST(SpcClosedLoop, InfiniteOutputBoundsActLikeBoundsThatNeverBind) {
     ASSERT_LT((u_inf - u_far).cwiseAbs().maxCoeff(), 1e-9) << k;
     with_inf.apply(u_inf);
     with_far.apply(u_far);
-    const VectorXd& plan = with_inf.spc.predicted_outputs();
+    const VectorXd plan = with_inf.spc.predicted_outputs();
     double closest = INFINITY;
     for (int s = 0; s < loop_params().prediction_horizon; ++s)
       closest = std::min(closest, plan(s * kOutputs + 1) - y_min(1));
@@ -248,7 +248,7 @@ TEST(SpcClosedLoop, APerOutputSlackKeepsTheOtherBoundsWhenOneCannotBeKept) {
     loop.spc.step(loop.measure(), loop.y0 + reference(1.0, 0.5));
     ASSERT_EQ(loop.spc.report().status, SpcStatus::solved);
     EXPECT_GT(loop.spc.report().slack, 0.1);  // output 0's bound cannot be kept
-    const VectorXd& plan = loop.spc.predicted_outputs();
+    const VectorXd plan = loop.spc.predicted_outputs();
     double over = -INFINITY;  // output 1 beyond its bound, most over the horizon
     for (int s = 0; s < loop_params().prediction_horizon; ++s) over = std::max(over, plan(s * kOutputs + 1) - y_max(1));
     if (per_output)
@@ -433,6 +433,18 @@ TEST(SpcDeadInput, DeclaresAStuckInputAndHoldsItWhereItSits) {
     }
     u_flown.col(k) = u;
     y_flown.col(k) = y;
+    // The held input is no QP variable but still acts in the plan: its first predicted step is
+    // the predictor's one-step prediction from the window that ends with the inputs just sent.
+    if (declared_at >= 0 && k % 50 == 0) {
+      VectorXd window(p * (kInputs + kOutputs)), y_next(kOutputs);
+      for (int s = 0; s < p; ++s) {
+        window.segment(s * (kInputs + kOutputs), kInputs) = u_flown.col(k - p + 1 + s) - loop.u0;
+        window.segment(s * (kInputs + kOutputs) + kInputs, kOutputs) = (y_flown.col(k - p + 1 + s) - loop.y0) / 2.0;
+      }
+      loop.spc.predictor().predict_one(window, y_next);
+      const VectorXd plan = loop.spc.predicted_outputs();
+      EXPECT_LT((plan.head(kOutputs) - (loop.y0 + 2.0 * y_next)).cwiseAbs().maxCoeff(), 1e-9) << k;
+    }
     if (k >= kStuckAt) u(kStuck) = stuck_value;
     loop.apply(u);
   }

@@ -98,6 +98,66 @@ TEST(SpcMoveResponse, EqualsTheDensePredictionMatrix) {
   }
 }
 
+// Inputs held as dead have no moves: every term is that of the columns of G of the live inputs
+// (move j of live input i at column j·m_live + i), and the step response keeps every input.
+TEST(SpcMoveResponse, LiveInputsKeepTheirColumnsOfTheDensePredictionMatrix) {
+  const int m = 7, l = 7, np = 50, nc = 5;
+  const VectorXd q = (VectorXd(l) << 1, 10, 0, 0.5, 0, 4, 0).finished();
+  test::Normal normal(77u);
+  MatrixXd h = normal.matrix(np * l, m);
+  for (int d = 0; d < np; ++d) h.middleRows(d * l, l) *= std::pow(0.9, d);
+  const MatrixXd G = dense_prediction_matrix(h, m, l, np, nc);
+  Eigen::VectorXi live(5);
+  live << 0, 2, 3, 5, 6;
+  const int ml = 5, nu = nc * ml;
+  MatrixXd G_live(np * l, nu);
+  for (int j = 0; j < nc; ++j)
+    for (int i = 0; i < ml; ++i) G_live.col(j * ml + i) = G.col(j * m + live(i));
+
+  SpcMoveResponse response(m, l, np, nc, q);
+  Eigen::VectorXi bounded(2);
+  bounded << 1, 5;
+  response.set_bounded_outputs(bounded);
+  response.set_live_inputs(live);
+  response.set_markov(h);
+  EXPECT_EQ(response.num_moves(), nu);
+
+  MatrixXd H0 = normal.matrix(nu, nu);
+  H0 = (H0 + H0.transpose()).eval();
+  MatrixXd H = H0;
+  response.add_gram(H0, H);
+  const MatrixXd H_dense = H0 + G_live.transpose() * q.replicate(np, 1).asDiagonal() * G_live;
+  const MatrixXd lower = H.triangularView<Eigen::Lower>(), lower_dense = H_dense.triangularView<Eigen::Lower>();
+  EXPECT_LT(relative_error(lower, lower_dense), 1e-12);
+
+  const VectorXd e = normal.vector(np * l);
+  VectorXd g(nu);
+  response.weighted_gradient(e, g);
+  EXPECT_LT(relative_error(g, G_live.transpose() * q.replicate(np, 1).asDiagonal() * e), 1e-12);
+
+  const VectorXd x = normal.vector(nu), y0 = normal.vector(np * l);
+  VectorXd y = y0;
+  response.add_response(x, y);
+  EXPECT_LT(relative_error(y, y0 + G_live * x), 1e-12);
+
+  MatrixXd rows = MatrixXd::Zero(np * 2, nu), rows_dense(np * 2, nu);
+  response.write_band(1.0, rows);
+  for (int r = 0; r < np; ++r)
+    for (int c = 0; c < 2; ++c) rows_dense.row(r * 2 + c) = G_live.row(r * l + bounded(c));
+  EXPECT_LT(relative_error(rows, rows_dense), 1e-12);
+
+  EXPECT_LT(relative_error(response.step_response(), dense_prediction_matrix(h, m, l, np, 1)), 1e-12);
+
+  // every input live again: the whole of G
+  response.set_live_inputs(Eigen::VectorXi::LinSpaced(m, 0, m - 1));
+  response.set_markov(h);
+  VectorXd g_all(nc * m);
+  response.weighted_gradient(e, g_all);
+  EXPECT_LT(relative_error(g_all, G.transpose() * q.replicate(np, 1).asDiagonal() * e), 1e-12);
+  EXPECT_THROW(response.set_live_inputs(Eigen::VectorXi::Constant(1, m)), std::invalid_argument);
+  EXPECT_THROW(response.set_live_inputs(Eigen::VectorXi::Zero(m + 1)), std::invalid_argument);
+}
+
 TEST(SpcMoveResponse, RejectsBadSizes) {
   const VectorXd q = VectorXd::Ones(3);
   EXPECT_THROW(SpcMoveResponse(2, 3, 5, 6, q), std::invalid_argument);

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "control/dead_input_test.h"
 #include "control/qp.h"
@@ -106,14 +107,17 @@ class Spc {
   const SpcPredictor& predictor() const { return predictor_; }
   SpcPredictor& predictor() { return predictor_; }
   const SpcParams& params() const { return params_; }
-  // Predicted outputs of the last plan, ŷ_{t+1..t+N_p} (physical, step-major N_p·l).
-  const Eigen::VectorXd& predicted_outputs() const { return y_plan_phys_; }
+  // Predicted outputs of the last plan, ŷ_{t+1..t+N_p} (physical, step-major N_p·l), computed
+  // on request (the loop never needs them); valid until the next step, observe or reset.
+  Eigen::VectorXd predicted_outputs() const;
 
  private:
   const Eigen::VectorXd& run_step(const Eigen::Ref<const Eigen::VectorXd>& y_meas);
   void learn(const Eigen::Ref<const Eigen::VectorXd>& y_scaled);
   void plan();
+  void allocate_qp();
   void layout_qp();
+  DenseQp& qp() { return qps_[static_cast<std::size_t>(m_ - m_live_)]; }
   void build_qp();
   void bound_moves();
   void push_sample(const Eigen::Ref<const Eigen::VectorXd>& u_scaled, const Eigen::Ref<const Eigen::VectorXd>& y_scaled);
@@ -124,7 +128,10 @@ class Spc {
   int m_, l_, p_, np_, nc_, q_;
   SpcParams params_;
   SpcPredictor predictor_;
-  DenseQp qp_;  // box, rate and slack rows, then a row per bounded output side and step
+  QpSettings qp_settings_;
+  // One per number of dead inputs (0 … dead_input_max): box, rate and slack rows of the live
+  // inputs' moves, then a row per bounded output side and step.
+  std::vector<DenseQp> qps_;
   Eigen::VectorXd q_w_;     // Q per scaled unit (l)
   SpcMoveResponse response_;  // ŷ = y_free + G ū and the QP terms of G, from the Markov parameters
   Eigen::VectorXi bounded_outputs_;  // the outputs with a finite y_min or y_max
@@ -145,14 +152,16 @@ class Spc {
   DeadInputTest dead_test_;
   bool dead_test_armed_ = false;  // by a reset from flown data
   Eigen::VectorXd dead_value_;  // scaled value a dead input is held at
+  Eigen::VectorXi live_;        // the inputs not held, first m_live_ entries
+  int m_live_ = 0;
 
-  // QP data: x = [ū (N_c·m); ε]
+  // QP data: x = [ū (N_c·m_live); ε], sized for m_live = m (blocks of it are used)
   Eigen::VectorXd y_free_, r_s_;
   Eigen::VectorXd residual_;     // y_free − r (N_p·l)
   Eigen::MatrixXd H_, H_const_, A_;
   Eigen::VectorXd g_, b_, lo_, hi_;
 
-  Eigen::VectorXd u_s_, u_phys_, y_plan_phys_;
+  Eigen::VectorXd u_s_, u_phys_;
   SpcStepReport report_;
   SpcHealth health_;
 };
