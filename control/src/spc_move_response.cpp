@@ -41,13 +41,16 @@ void SpcMoveResponse::set_live_inputs(const Eigen::Ref<const Eigen::VectorXi>& i
 void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov) {
   if (markov.rows() != np_ * l_ || markov.cols() != m_)
     throw std::invalid_argument("SpcMoveResponse::set_markov: (N_p·l) × m");
-  // Column by column (every matrix here is column-major), copying h in the pass that sums S.
+  // Column by column (every matrix here is column-major). S_d = S_{d−1} + h_d as one running sum
+  // per output: a pass that read S[i − l] back would wait on the stores it has just made.
+  markov_ = markov;
   for (int c = 0; c < m_; ++c) {
-    const double* h_in = markov.col(c).data();
-    double* h = &markov_(0, c);
+    const double* h = &markov_(0, c);
     double* S = &step_(0, c);
-    for (int i = 0; i < l_; ++i) S[i] = h[i] = h_in[i];
-    for (int i = l_; i < np_ * l_; ++i) S[i] = S[i - l_] + (h[i] = h_in[i]);
+    for (int i = 0; i < l_; ++i) {
+      double sum = S[i] = h[i];
+      for (int d = 1; d < np_; ++d) S[d * l_ + i] = sum += h[d * l_ + i];
+    }
   }
   for (int c = 0; c < m_live_; ++c) {
     const double* h = &markov_(0, live_inputs_(c));
