@@ -10,7 +10,9 @@
 namespace b747::app {
 namespace {
 
-constexpr char kMagic[8] = {'B', '7', '4', '7', 'I', 'D', '0', '1'};
+// The first 8 bytes say what the file holds: a data set, or a factor.
+constexpr char kDataMagic[8] = {'B', '7', '4', '7', 'I', 'D', '0', '1'};
+constexpr char kFactorMagic[8] = {'B', '7', '4', '7', 'R', 'F', '0', '1'};
 
 std::uint64_t fnv1a(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -64,32 +66,33 @@ std::filesystem::path IdentificationCache::file_for(const std::string& key) cons
 }
 
 std::optional<IdentificationData> IdentificationCache::load(const std::string& key) const {
-  std::vector<Eigen::MatrixXd> m = read(key, 2);
+  std::vector<Eigen::MatrixXd> m = read(key, kDataMagic, 2);
   if (m.size() != 2 || m[0].cols() != m[1].cols()) return std::nullopt;
   return IdentificationData{std::move(m[0]), std::move(m[1])};
 }
 
 bool IdentificationCache::store(const std::string& key, const IdentificationData& data) const {
-  return write(key, {&data.u, &data.y});
+  return write(key, kDataMagic, {&data.u, &data.y});
 }
 
 std::optional<Eigen::MatrixXd> IdentificationCache::load_factor(const std::string& key) const {
-  std::vector<Eigen::MatrixXd> m = read(key, 1);
+  std::vector<Eigen::MatrixXd> m = read(key, kFactorMagic, 1);
   if (m.size() != 1 || m[0].rows() != m[0].cols()) return std::nullopt;
   return std::move(m[0]);
 }
 
 bool IdentificationCache::store_factor(const std::string& key, const Eigen::MatrixXd& factor) const {
-  return write(key, {&factor});
+  return write(key, kFactorMagic, {&factor});
 }
 
-std::vector<Eigen::MatrixXd> IdentificationCache::read(const std::string& key, std::size_t count) const {
+std::vector<Eigen::MatrixXd> IdentificationCache::read(const std::string& key, const char (&kind)[8],
+                                                       std::size_t count) const {
   if (!enabled()) return {};
   std::ifstream in(file_for(key), std::ios::binary);
   if (!in) return {};
-  char magic[sizeof kMagic];
+  char magic[sizeof kind];
   std::uint64_t key_size = 0;
-  if (!in.read(magic, sizeof magic) || std::string(magic, sizeof magic) != std::string(kMagic, sizeof kMagic) ||
+  if (!in.read(magic, sizeof magic) || std::string(magic, sizeof magic) != std::string(kind, sizeof kind) ||
       !get(in, key_size) || key_size != key.size())
     return {};
   std::string stored(key_size, '\0');
@@ -100,7 +103,8 @@ std::vector<Eigen::MatrixXd> IdentificationCache::read(const std::string& key, s
   return matrices;
 }
 
-bool IdentificationCache::write(const std::string& key, std::initializer_list<const Eigen::MatrixXd*> matrices) const {
+bool IdentificationCache::write(const std::string& key, const char (&kind)[8],
+                                std::initializer_list<const Eigen::MatrixXd*> matrices) const {
   if (!enabled()) return false;
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
@@ -110,7 +114,7 @@ bool IdentificationCache::write(const std::string& key, std::initializer_list<co
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) return false;
-    out.write(kMagic, sizeof kMagic);
+    out.write(kind, sizeof kind);
     put(out, static_cast<std::uint64_t>(key.size()));
     out.write(key.data(), static_cast<std::streamsize>(key.size()));
     for (const Eigen::MatrixXd* m : matrices) put_matrix(out, *m);

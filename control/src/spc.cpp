@@ -110,21 +110,27 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
 
 // Buffers for the largest QP (every input live) and a solver per number of dead inputs the
 // test may declare, so that a declaration changes the QP without allocating.
+// Everything is built aside and then moved in, so a failed allocation leaves the QP as it was.
 void Spc::allocate_qp() {
   const int nu = nc_ * m_, k = static_cast<int>(bounded_outputs_.size());
-  ns_ = params_.slack_per_output && k > 0 ? k : 1;
-  const int nx = nu + ns_, rows = 4 * nu + ns_ + 2 * np_ * k;
-  H_const_.setZero(nx, nx);
-  H_.setZero(nx, nx);
-  g_.setZero(nx);
-  A_.setZero(rows, nx);
-  b_.setZero(rows);
-  qps_.clear();
-  const int max_dead = params_.dead_input_window > 0 ? std::min(params_.dead_input_max, m_) : 0;
+  const int ns = params_.slack_per_output && k > 0 ? k : 1;
+  const int nx = nu + ns, rows = 4 * nu + ns + 2 * np_ * k;
+  const int max_dead = params_.dead_input_window > 0 ? std::clamp(params_.dead_input_max, 0, m_) : 0;
+  std::vector<DenseQp> qps;
+  qps.reserve(static_cast<std::size_t>(max_dead) + 1);
   for (int dead = 0; dead <= max_dead; ++dead) {
     const int live_moves = nc_ * (m_ - dead);
-    qps_.emplace_back(live_moves + ns_, 4 * live_moves + ns_ + 2 * np_ * k, qp_settings_);
+    qps.emplace_back(live_moves + ns, 4 * live_moves + ns + 2 * np_ * k, qp_settings_);
   }
+  Eigen::MatrixXd H_const = Eigen::MatrixXd::Zero(nx, nx), H = H_const, A = Eigen::MatrixXd::Zero(rows, nx);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(nx), b = Eigen::VectorXd::Zero(rows);
+  qps_.swap(qps);
+  H_const_.swap(H_const);
+  H_.swap(H);
+  A_.swap(A);
+  g_.swap(g);
+  b_.swap(b);
+  ns_ = ns;
   layout_qp();
 }
 
@@ -404,6 +410,9 @@ void Spc::plan() {
   const QpStatus status = qp.solve(H_.topLeftCorner(nx, nx), g_.head(nx), A_.topLeftCorner(rows, nx), b_.head(rows));
   report_.qp_status = status;
   report_.qp_iterations = qp.iterations();
+  // the dead inputs sit where they are held (observe() may have put the applied value here)
+  for (int i = 0; i < m_; ++i)
+    if (health_.dead(i)) u_s_(i) = dead_value_(i);
   if (status == QpStatus::solved) {
     report_.status = SpcStatus::solved;
     const auto& x = qp.solution();
@@ -428,6 +437,16 @@ Eigen::VectorXd Spc::predicted_outputs() const {
   }
   for (int r = 0; r < np_; ++r) y.segment(r * l_, l_) = y0_ + sy_.cwiseProduct(y.segment(r * l_, l_));
   return y;
+}
+
+Eigen::MatrixXd Spc::planned_moves() const {
+  Eigen::MatrixXd moves = u_s_.replicate(1, nc_);  // the held input, or the dead inputs' values
+  if (report_.status == SpcStatus::solved) {
+    const Eigen::VectorXd& x = qps_[static_cast<std::size_t>(m_ - m_live_)].solution();
+    for (int k = 0; k < nc_; ++k)
+      for (int j = 0; j < m_live_; ++j) moves(live_(j), k) = x(k * m_live_ + j);
+  }
+  return (moves.array().colwise() * su_.array()).colwise() + u0_.array();
 }
 
 void Spc::note_limit_usage() {

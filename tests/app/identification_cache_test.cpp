@@ -66,10 +66,14 @@ TEST_F(CacheTest, StoredFactorComesBackBitForBit) {
   ASSERT_EQ(hit->rows(), 7);
   ASSERT_EQ(hit->cols(), 7);
   EXPECT_EQ(std::memcmp(hit->data(), factor.data(), sizeof(double) * 49), 0);
-  // a data set is not a factor, nor a factor a data set, whatever their keys
+  // a data set is not a factor, nor a factor a data set, whatever their shapes: a square data
+  // set stored under the factor's key replaces it, and is then no factor
   ASSERT_TRUE(cache.store("data", data()));
   EXPECT_FALSE(cache.load_factor("data").has_value());
   EXPECT_FALSE(cache.load("factor").has_value());
+  ASSERT_TRUE(cache.store("factor", IdentificationData{factor, factor}));
+  EXPECT_FALSE(cache.load_factor("factor").has_value());
+  EXPECT_TRUE(cache.load("factor").has_value());
 }
 
 TEST_F(CacheTest, AnotherKeyIsAMissEvenInTheSameFile) {

@@ -18,7 +18,8 @@ using test_alloc::AllocationCounter;
 // The production sizes (m = 4 and 7, l = 7, p = 20, N_c = 5, N_p = 50) with every guard on,
 // soft output bounds, held and previewed references, a limit change (relaxation), observe(),
 // the learning gate, and the dead-input test armed by a reset from flown data with thresholds
-// low enough that it declares (and re-places) a stuck input while the count runs.
+// low enough that it declares two stuck inputs (and re-places them) while the count runs: two
+// switches of the QP to fewer live inputs.
 TEST(SpcAlloc, StepDoesNotAllocate) {
   using Eigen::MatrixXd;
   using Eigen::VectorXd;
@@ -43,6 +44,7 @@ TEST(SpcAlloc, StepDoesNotAllocate) {
     params.dead_input_window = 10;
     params.dead_input_evidence = 1.0;
     params.dead_input_share = 0.0;
+    params.dead_input_max = 2;
     SpcOperatingPoint op{std::vector<double>(m, 0.0), std::vector<double>(m, 1.0), std::vector<double>(l, 0.0),
                          std::vector<double>(l, 1.0)};
     Spc spc(m, l, params, op);
@@ -79,7 +81,8 @@ TEST(SpcAlloc, StepDoesNotAllocate) {
       const VectorXd& u = k % 3 == 0 ? spc.step_preview(y, r_future) : spc.step(y, r);
       counter.pause();
       u_plant = u;
-      if (k >= 20) u_plant(0) = 1.5;  // input 0 sticks: the test declares it dead
+      if (k >= 20) u_plant(0) = 1.5;  // inputs 0 and 1 stick: the test declares them dead
+      if (k >= 20) u_plant(1) = -1.5;
       plant.advance(u_plant, e);
       counter.resume();
     }
@@ -88,7 +91,7 @@ TEST(SpcAlloc, StepDoesNotAllocate) {
     EXPECT_GT(spc.health().relaxed_limits, 0);
     EXPECT_GT(spc.health().updates, 0);
     EXPECT_LT(spc.health().updates, spc.health().steps);  // the gate shut at times
-    EXPECT_EQ(spc.health().dead.sum(), 1);  // the dead-input path ran under the count
+    EXPECT_EQ(spc.health().dead.sum(), 2);  // two declarations, two QP switches, under the count
   }
 }
 

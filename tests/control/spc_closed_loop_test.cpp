@@ -373,6 +373,32 @@ SpcParams dead_input_params() {
   return params;
 }
 
+// The plan's outputs are the predictor run forward from the flown window over the planned
+// inputs (free response plus forced response, by linearity), a held input at its value
+// throughout: so a dead input, which is no QP variable, still acts in the plan. u, y: flown
+// so far, the last column the sample just planned from and its first move.
+void expect_plan_is_the_forecast(const Loop& loop, const MatrixXd& u, const MatrixXd& y) {
+  const SpcParams& params = loop.spc.params();
+  const int p = params.past_horizon, q = kInputs + kOutputs, n = static_cast<int>(u.cols());
+  const MatrixXd moves = loop.spc.planned_moves();
+  ASSERT_LT((moves.col(0) - u.col(n - 1)).cwiseAbs().maxCoeff(), 1e-12);
+  VectorXd window(p * q), y_next(kOutputs);
+  for (int s = 0; s < p; ++s) {
+    window.segment(s * q, kInputs) = u.col(n - p + s) - loop.u0;  // u_scale 1
+    window.segment(s * q + kInputs, kOutputs) = (y.col(n - p + s) - loop.y0) / 2.0;  // y_scale 2
+  }
+  const VectorXd plan = loop.spc.predicted_outputs();
+  for (int r = 1; r <= params.prediction_horizon; ++r) {
+    loop.spc.predictor().predict_one(window, y_next);
+    const VectorXd expected = loop.y0 + 2.0 * y_next;
+    ASSERT_LT((plan.segment((r - 1) * kOutputs, kOutputs) - expected).cwiseAbs().maxCoeff(), 1e-8) << "step " << r;
+    const VectorXd next_u = moves.col(std::min(r, params.control_horizon - 1)) - loop.u0;
+    window.head((p - 1) * q) = window.tail((p - 1) * q).eval();
+    window.segment((p - 1) * q, kInputs) = next_u;
+    window.tail(kOutputs) = y_next;
+  }
+}
+
 TEST(SpcDeadInput, HealthyInputsAreNeverDeclaredDead) {
   Loop loop(loop_plant(0.02), dead_input_params());
   const VectorXd rate = VectorXd::Constant(kInputs, 0.2);
@@ -433,18 +459,7 @@ TEST(SpcDeadInput, DeclaresAStuckInputAndHoldsItWhereItSits) {
     }
     u_flown.col(k) = u;
     y_flown.col(k) = y;
-    // The held input is no QP variable but still acts in the plan: its first predicted step is
-    // the predictor's one-step prediction from the window that ends with the inputs just sent.
-    if (declared_at >= 0 && k % 50 == 0) {
-      VectorXd window(p * (kInputs + kOutputs)), y_next(kOutputs);
-      for (int s = 0; s < p; ++s) {
-        window.segment(s * (kInputs + kOutputs), kInputs) = u_flown.col(k - p + 1 + s) - loop.u0;
-        window.segment(s * (kInputs + kOutputs) + kInputs, kOutputs) = (y_flown.col(k - p + 1 + s) - loop.y0) / 2.0;
-      }
-      loop.spc.predictor().predict_one(window, y_next);
-      const VectorXd plan = loop.spc.predicted_outputs();
-      EXPECT_LT((plan.head(kOutputs) - (loop.y0 + 2.0 * y_next)).cwiseAbs().maxCoeff(), 1e-9) << k;
-    }
+    if (declared_at >= 0 && k % 50 == 0) expect_plan_is_the_forecast(loop, u_flown.leftCols(k + 1), y_flown.leftCols(k + 1));
     if (k >= kStuckAt) u(kStuck) = stuck_value;
     loop.apply(u);
   }
@@ -458,6 +473,88 @@ TEST(SpcDeadInput, DeclaresAStuckInputAndHoldsItWhereItSits) {
   for (int k = 1100; k < 1200; ++k)
     if (k % 60 >= 25) late = std::max(late, error[static_cast<size_t>(k)]);
   EXPECT_LT(late, 0.3);
+}
+
+// Two inputs stick (dead_input_max 2): both are declared and held, one after the other, and the
+// plan stays the predictor's forecast with two inputs held, when the QP solves (one live input
+// left) and when it does not (a NaN reference: the held-input fallback). observe() does not
+// move a held input: the next step sends it where it is held. A declaration (or a
+// re-placement) puts the held value into the whole past window, and so does the record here.
+TEST(SpcDeadInput, TwoStuckInputsAreBothHeldAndThePlanStaysTheForecast) {
+  SpcParams params = dead_input_params();
+  params.dead_input_max = 2;
+  Loop loop(loop_plant(0.02), params);
+  const VectorXd rate = VectorXd::Constant(kInputs, 0.2);
+  loop.spc.set_input_limits(loop.u0.array() - 2.0, loop.u0.array() + 2.0, -rate, rate);
+  constexpr int kStuckAt = 300, kResetAt = 340, kSteps = 1200;
+  const int p = params.past_horizon;
+  const VectorXd stuck = loop.u0 + VectorXd((VectorXd(kInputs) << 0.8, -0.6, 0.0).finished());
+  MatrixXd u_flown(kInputs, kSteps + 1), y_flown(kOutputs, kSteps + 1);
+  const auto record = [&](int k, const VectorXd& u, const VectorXd& y) {
+    u_flown.col(k) = u;
+    y_flown.col(k) = y;
+    for (int i = 0; i < kInputs; ++i)
+      if (loop.spc.health().dead(i) && u_flown(i, k - 1) != u(i)) u_flown.row(i).segment(k - p + 1, p).setConstant(u(i));
+  };
+  int checked = 0;
+  for (int k = 0; k < kSteps; ++k) {
+    if (k == kStuckAt) loop.spc.set_learning(false);
+    if (k == kResetAt) {
+      loop.spc.reset(u_flown.middleCols(k - p, p), y_flown.middleCols(k - p, p));
+      loop.spc.set_learning(true);
+    }
+    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
+    const VectorXd y = loop.measure();
+    VectorXd u = loop.spc.step(y, loop.y0 + reference(0.5 * sign, -0.4 * sign));
+    record(k, u, y);
+    if (loop.spc.health().dead.sum() == 2 && k % 5 == 0) {
+      ASSERT_EQ(loop.spc.report().status, SpcStatus::solved) << k;
+      expect_plan_is_the_forecast(loop, u_flown.leftCols(k + 1), y_flown.leftCols(k + 1));
+      ++checked;
+    }
+    if (k >= kStuckAt) u.head(2) = stuck.head(2);
+    loop.apply(u);
+  }
+  ASSERT_EQ(loop.spc.health().dead.head(2).sum(), 2);
+  EXPECT_EQ(loop.spc.health().dead(2), 0);
+  EXPECT_GT(checked, 10);
+
+  const VectorXd y = loop.measure();
+  const VectorXd held = loop.spc.step(y, VectorXd::Constant(kOutputs, NAN));
+  ASSERT_EQ(loop.spc.report().status, SpcStatus::held_last_input);
+  record(kSteps, held, y);
+  expect_plan_is_the_forecast(loop, u_flown, y_flown);
+
+  loop.spc.observe(loop.measure(), loop.u0);  // another controller flew this sample
+  const VectorXd u = loop.spc.step(loop.measure(), loop.y0);
+  EXPECT_EQ(u(0), held(0));
+  EXPECT_EQ(u(1), held(1));
+}
+
+// dead_input_max ≤ 0 allows no declaration, however strong the evidence (and needs no QP for a
+// dead input).
+TEST(SpcDeadInput, NoDeclarationWhenNoneIsAllowed) {
+  SpcParams params = dead_input_params();
+  params.dead_input_max = -1;
+  Loop loop(loop_plant(0.02), params);
+  const VectorXd rate = VectorXd::Constant(kInputs, 0.2);
+  loop.spc.set_input_limits(loop.u0.array() - 2.0, loop.u0.array() + 2.0, -rate, rate);
+  const int p = params.past_horizon;
+  MatrixXd u_flown(kInputs, 600), y_flown(kOutputs, 600);
+  double max_evidence = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    if (k == 340) loop.spc.reset(u_flown.middleCols(k - p, p), y_flown.middleCols(k - p, p));
+    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
+    const VectorXd y = loop.measure();
+    VectorXd u = loop.spc.step(y, loop.y0 + reference(0.5 * sign, -0.4 * sign));
+    u_flown.col(k) = u;
+    y_flown.col(k) = y;
+    max_evidence = std::max(max_evidence, loop.spc.health().dead_evidence.maxCoeff());
+    if (k >= 300) u(1) = loop.u0(1) + 0.8;
+    loop.apply(u);
+  }
+  EXPECT_GT(max_evidence, params.dead_input_evidence);  // a declaration would have been due
+  EXPECT_EQ(loop.spc.health().dead.sum(), 0);
 }
 
 // The learning gate: a jump of the plant shuts learning for the hold; a reset from flown data

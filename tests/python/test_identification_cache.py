@@ -41,7 +41,9 @@ class IdentificationCache(unittest.TestCase):
 
             scale = "controller.spc.nominal.output_scale=[0.0175,0.0175,0.0175,2.0,0.0175,0.0175,10.0]"
             rescaled = fly("rescaled", "--set", scale)
-            self.assertEqual(len(stored()), 3)  # one more factor, the same data
+            after_rescaled = stored()
+            self.assertEqual(len(after_rescaled), 3)  # one more factor ...
+            self.assertEqual({f: after_rescaled[f] for f in after_first}, after_first)  # ... from the stored data
             self.assertEqual(rescaled, fly("rescaled_flown", "--set", scale, "--no-cache"))
             self.assertNotEqual(rescaled, first)
 

@@ -40,9 +40,10 @@ class IdentificationCache {
 
  private:
   std::filesystem::path file_for(const std::string& key) const;
-  // The matrices stored under `key`, or none if there are not `count` of them.
-  std::vector<Eigen::MatrixXd> read(const std::string& key, std::size_t count) const;
-  bool write(const std::string& key, std::initializer_list<const Eigen::MatrixXd*> matrices) const;
+  // The `count` matrices of a file of this kind (its first 8 bytes) stored under `key`, or none.
+  std::vector<Eigen::MatrixXd> read(const std::string& key, const char (&kind)[8], std::size_t count) const;
+  bool write(const std::string& key, const char (&kind)[8],
+             std::initializer_list<const Eigen::MatrixXd*> matrices) const;
   std::filesystem::path directory_;
 };
 

@@ -110,6 +110,9 @@ class Spc {
   // Predicted outputs of the last plan, ŷ_{t+1..t+N_p} (physical, step-major N_p·l), computed
   // on request (the loop never needs them); valid until the next step, observe or reset.
   Eigen::VectorXd predicted_outputs() const;
+  // The inputs of that plan, u_t … u_{t+N_c−1} (physical, m × N_c; held after N_c), a dead input
+  // at its held value; also computed on request.
+  Eigen::MatrixXd planned_moves() const;
 
  private:
   const Eigen::VectorXd& run_step(const Eigen::Ref<const Eigen::VectorXd>& y_meas);
