@@ -103,9 +103,15 @@ Spc::Spc(int num_inputs, int num_outputs, const SpcParams& params, const SpcOper
   health_.dead_evidence.setZero(m_);
   health_.dead.setZero(m_);
   dead_value_.setZero(m_);
-  live_ = Eigen::VectorXi::LinSpaced(m_, 0, m_ - 1);
-  m_live_ = m_;
+  live_.setZero(m_);
+  find_live_inputs();
   allocate_qp();
+}
+
+void Spc::find_live_inputs() {
+  m_live_ = 0;
+  for (int i = 0; i < m_; ++i)
+    if (!health_.dead(i)) live_(m_live_++) = i;
 }
 
 // Buffers for the largest QP (every input live) and a solver per number of dead inputs the
@@ -206,8 +212,7 @@ void Spc::reset() {
   dead_test_armed_ = false;
   health_.dead.setZero();
   dead_test_.clear();
-  live_ = Eigen::VectorXi::LinSpaced(m_, 0, m_ - 1);
-  m_live_ = m_;
+  find_live_inputs();
   layout_qp();
   for (DenseQp& qp : qps_) qp.clear_warm_start();
 }
@@ -322,16 +327,13 @@ void Spc::test_dead_inputs(const Eigen::Ref<const Eigen::VectorXd>& innovation) 
 void Spc::hold_dead_input(int i, double value) {
   if (!health_.dead(i)) {
     health_.dead(i) = 1;
-    m_live_ = 0;
-    for (int k = 0; k < m_; ++k)
-      if (!health_.dead(k)) live_(m_live_++) = k;
+    find_live_inputs();
     layout_qp();
     qp().clear_warm_start();
   }
   dead_value_(i) = value;
   for (int s = 0; s < p_; ++s) hist_(s * q_ + i) = value;
   u_prev_(i) = value;
-  u_s_(i) = value;
 }
 
 void Spc::push_sample(const Eigen::Ref<const Eigen::VectorXd>& u_scaled,
@@ -429,8 +431,7 @@ void Spc::plan() {
 Eigen::VectorXd Spc::predicted_outputs() const {
   Eigen::VectorXd y = y_free_;  // with the dead inputs' response
   if (report_.status == SpcStatus::solved) {
-    const DenseQp& qp = qps_[static_cast<std::size_t>(m_ - m_live_)];
-    response_.add_response(qp.solution().head(qp.num_variables() - ns_), y);
+    response_.add_response(qp().solution().head(qp().num_variables() - ns_), y);
   } else {
     // u_s held from t on: ŷ_{t+r} = y_free + S_r u_s.
     for (int j = 0; j < m_live_; ++j) y += u_s_(live_(j)) * response_.step_response().col(live_(j));
@@ -442,7 +443,7 @@ Eigen::VectorXd Spc::predicted_outputs() const {
 Eigen::MatrixXd Spc::planned_moves() const {
   Eigen::MatrixXd moves = u_s_.replicate(1, nc_);  // the held input, or the dead inputs' values
   if (report_.status == SpcStatus::solved) {
-    const Eigen::VectorXd& x = qps_[static_cast<std::size_t>(m_ - m_live_)].solution();
+    const Eigen::VectorXd& x = qp().solution();
     for (int k = 0; k < nc_; ++k)
       for (int j = 0; j < m_live_; ++j) moves(live_(j), k) = x(k * m_live_ + j);
   }

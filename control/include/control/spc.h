@@ -120,7 +120,11 @@ class Spc {
   void plan();
   void allocate_qp();
   void layout_qp();
+  // The solver sized for the inputs live now.
   DenseQp& qp() { return qps_[static_cast<std::size_t>(m_ - m_live_)]; }
+  const DenseQp& qp() const { return qps_[static_cast<std::size_t>(m_ - m_live_)]; }
+  // live_ and m_live_ from health_.dead.
+  void find_live_inputs();
   void build_qp();
   void bound_moves();
   void push_sample(const Eigen::Ref<const Eigen::VectorXd>& u_scaled, const Eigen::Ref<const Eigen::VectorXd>& y_scaled);
