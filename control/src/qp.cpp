@@ -60,10 +60,13 @@ const char* to_string(QpStatus status) {
   return "unknown";
 }
 
-DenseQp::DenseQp(int num_variables, int num_constraints, QpSettings settings)
-    : n_(num_variables), m_(num_constraints), settings_(settings) {
+DenseQp::DenseQp(int num_variables, int num_constraints, QpSettings settings, QpMirror mirror)
+    : n_(num_variables), m_(num_constraints), settings_(settings), mirror_(mirror) {
   if (n_ < 1) throw std::invalid_argument("DenseQp: need at least one variable");
   if (m_ < 0) throw std::invalid_argument("DenseQp: negative number of constraints");
+  if (mirror_.rows < 0 || 2 * mirror_.rows > m_ || mirror_.columns < 0 || mirror_.columns > n_)
+    throw std::invalid_argument("DenseQp: a mirror needs 0 <= rows <= m/2 and 0 <= columns <= n");
+  if (mirror_.rows == 0) mirror_.columns = n_;  // the products then sweep all columns at once
   if (settings_.max_iterations < 0) throw std::invalid_argument("DenseQp: max_iterations < 0");
   if (!(settings_.feasibility_tol > 0.0)) {
     throw std::invalid_argument("DenseQp: feasibility_tol must be positive");
@@ -92,10 +95,11 @@ QpStatus DenseQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
                         const Eigen::Ref<const Eigen::VectorXd>& g,
                         const Eigen::Ref<const Eigen::MatrixXd>& A,
                         const Eigen::Ref<const Eigen::VectorXd>& b) {
-  if (H.rows() != n_ || H.cols() != n_ || g.size() != n_ || A.rows() != m_ ||
+  if (H.rows() != n_ || H.cols() != n_ || g.size() != n_ || A.rows() != num_matrix_rows() ||
       A.cols() != n_ || b.size() != m_) {
     throw std::invalid_argument("DenseQp::solve: sizes differ from the constructor's (n = " +
-                                std::to_string(n_) + ", m = " + std::to_string(m_) + ")");
+                                std::to_string(n_) + ", m = " + std::to_string(m_) +
+                                ", mirrored rows = " + std::to_string(mirror_.rows) + ")");
   }
   iterations_ = 0;
   const QpStatus status = run(H, g, A, b);
@@ -130,13 +134,13 @@ QpStatus DenseQp::run(const Eigen::Ref<const Eigen::MatrixXd>& H,
       if (row_kind_[active_[j]] == RowKind::active) row_kind_[active_[j]] = RowKind::candidate;
     }
     start_from_empty_set(g, b);
-    Ax_.noalias() = A * x_;
+    product(A);
   }
 
   const double tol = settings_.feasibility_tol;
   for (bool have_Ax = true;; have_Ax = false) {
     // Violations (a_iᵀx − b_i)/‖a_i‖; the most violated candidate row enters next.
-    if (!have_Ax) Ax_.noalias() = A * x_;
+    if (!have_Ax) product(A);
     Ax_.array() = Ax_.array() * inv_row_norm_.array() - b_scaled_.array();
     int p = -1;
     double worst = tol;
@@ -226,21 +230,39 @@ void DenseQp::start_from_empty_set(const Eigen::Ref<const Eigen::VectorXd>& g,
 void DenseQp::product_and_row_norms(const Eigen::Ref<const Eigen::MatrixXd>& A) {
   // Reading A dominates the cost at these sizes, so the squared row norms share the first pass
   // over A with the first product Ax, four columns per sweep to cut loads and stores of the
-  // m-vectors by four.
-  auto& norm_sq = inv_row_norm_;
-  Ax_.setZero();
+  // m-vectors by four. A mirror takes its rows' negated share of the leading columns.
+  const int rows = num_matrix_rows(), p = mirror_.rows, c = mirror_.columns;
+  auto Ax = Ax_.head(rows);
+  auto norm_sq = inv_row_norm_.head(rows);
+  Ax.setZero();
   norm_sq.setZero();
-  int j = 0;
-  for (; j + 4 <= n_; j += 4) {
-    Ax_ += x_(j) * A.col(j) + x_(j + 1) * A.col(j + 1) + x_(j + 2) * A.col(j + 2) +
-           x_(j + 3) * A.col(j + 3);
-    norm_sq += A.col(j).cwiseAbs2() + A.col(j + 1).cwiseAbs2() + A.col(j + 2).cwiseAbs2() +
-               A.col(j + 3).cwiseAbs2();
-  }
-  for (; j < n_; ++j) {
-    Ax_ += x_(j) * A.col(j);
-    norm_sq += A.col(j).cwiseAbs2();
-  }
+  const auto sweep = [&](int from, int to) {
+    int j = from;
+    for (; j + 4 <= to; j += 4) {
+      Ax += x_(j) * A.col(j) + x_(j + 1) * A.col(j + 1) + x_(j + 2) * A.col(j + 2) +
+            x_(j + 3) * A.col(j + 3);
+      norm_sq += A.col(j).cwiseAbs2() + A.col(j + 1).cwiseAbs2() + A.col(j + 2).cwiseAbs2() +
+                 A.col(j + 3).cwiseAbs2();
+    }
+    for (; j < to; ++j) {
+      Ax += x_(j) * A.col(j);
+      norm_sq += A.col(j).cwiseAbs2();
+    }
+  };
+  sweep(0, c);
+  Ax_.tail(p) = -Ax.tail(p);
+  sweep(c, n_);
+  Ax_.tail(p).noalias() += A.bottomRows(p).rightCols(n_ - c) * x_.tail(n_ - c);
+  inv_row_norm_.tail(p) = norm_sq.tail(p);
+}
+
+void DenseQp::product(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+  const int rows = num_matrix_rows(), p = mirror_.rows, c = mirror_.columns;
+  auto Ax = Ax_.head(rows);
+  Ax.noalias() = A.leftCols(c) * x_.head(c);
+  Ax_.tail(p) = -Ax.tail(p);
+  Ax.noalias() += A.rightCols(n_ - c) * x_.tail(n_ - c);
+  Ax_.tail(p).noalias() += A.bottomRows(p).rightCols(n_ - c) * x_.tail(n_ - c);
 }
 
 bool DenseQp::factorize(const Eigen::Ref<const Eigen::MatrixXd>& H) {
@@ -319,7 +341,9 @@ void DenseQp::load_warm_start(const Eigen::Ref<const Eigen::VectorXd>& g,
 }
 
 bool DenseQp::project_row(const Eigen::Ref<const Eigen::MatrixXd>& A, int row) {
-  a_row_ = A.row(row).transpose();
+  const int rows = num_matrix_rows();
+  a_row_ = A.row(row < rows ? row : row - mirror_.rows).transpose();
+  if (row >= rows) a_row_.head(mirror_.columns) = -a_row_.head(mirror_.columns);
   // A bound or a rate row has one or two nonzeros: Jᵀa is then that many rows of J, scaled and
   // summed, which is what the dense product computes too (its other terms are exact zeros).
   int nonzero[2], count = 0;

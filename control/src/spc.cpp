@@ -120,15 +120,15 @@ void Spc::find_live_inputs() {
 void Spc::allocate_qp() {
   const int nu = nc_ * m_, k = static_cast<int>(bounded_outputs_.size());
   const int ns = params_.slack_per_output && k > 0 ? k : 1;
-  const int nx = nu + ns, rows = 4 * nu + ns + 2 * np_ * k;
+  const int nx = nu + ns, rows = 4 * nu + ns + 2 * np_ * k, matrix_rows = rows - np_ * k;  // mirrors: no rows
   const int max_dead = params_.dead_input_window > 0 ? std::clamp(params_.dead_input_max, 0, m_) : 0;
   std::vector<DenseQp> qps;
   qps.reserve(static_cast<std::size_t>(max_dead) + 1);
   for (int dead = 0; dead <= max_dead; ++dead) {
     const int live_moves = nc_ * (m_ - dead);
-    qps.emplace_back(live_moves + ns, 4 * live_moves + ns + 2 * np_ * k, qp_settings_);
+    qps.emplace_back(live_moves + ns, 4 * live_moves + ns + 2 * np_ * k, qp_settings_, QpMirror{np_ * k, live_moves});
   }
-  Eigen::MatrixXd H_const = Eigen::MatrixXd::Zero(nx, nx), H = H_const, A = Eigen::MatrixXd::Zero(rows, nx);
+  Eigen::MatrixXd H_const = Eigen::MatrixXd::Zero(nx, nx), H = H_const, A = Eigen::MatrixXd::Zero(matrix_rows, nx);
   Eigen::VectorXd g = Eigen::VectorXd::Zero(nx), b = Eigen::VectorXd::Zero(rows);
   qps_.swap(qps);
   H_const_.swap(H_const);
@@ -166,9 +166,9 @@ void Spc::layout_qp() {
   g_.segment(nu, ns_).setConstant(params_.slack_linear_weight);
 
   // Rows (eqs. 27-28): u ≤ hi, −u ≤ −lo, S_Δū ≤ Δu_max + E u_prev, −S_Δū ≤ −Δu_min − E u_prev,
-  // −ε ≤ 0, then [G −E] ≤ y_max − y_free, [−G −E] ≤ −y_min + y_free for the bounded outputs
-  // (E picks each row's slack). Only the output rows change from step to step.
-  auto A = A_.topLeftCorner(rows, nx);
+  // −ε ≤ 0, then [G −E] ≤ y_max − y_free for the bounded outputs (E picks each row's slack), whose
+  // mirrors [−G −E] ≤ −y_min + y_free the QP forms itself. Only G changes from step to step.
+  auto A = A_.topLeftCorner(rows - np_ * k, nx);
   A.setZero();
   for (int a = 0; a < nu; ++a) {
     A(a, a) = 1.0;
@@ -181,9 +181,8 @@ void Spc::layout_qp() {
     }
   }
   for (int s = 0; s < ns_; ++s) A(4 * nu + s, nu + s) = -1.0;
-  for (int side = 0; side < 2; ++side)
-    for (int r = 0; r < np_; ++r)
-      for (int c = 0; c < k; ++c) A(4 * nu + ns_ + (side * np_ + r) * k + c, nu + (ns_ > 1 ? c : 0)) = -1.0;
+  for (int r = 0; r < np_; ++r)
+    for (int c = 0; c < k; ++c) A(4 * nu + ns_ + r * k + c, nu + (ns_ > 1 ? c : 0)) = -1.0;
   b_.head(rows).setConstant(kInf);
   b_.segment(4 * nu, ns_).setZero();
   response_.set_live_inputs(live_.head(ml));
@@ -387,13 +386,12 @@ void Spc::build_qp() {
       b_(3 * nu + k * ml + j) = -du_min_(i) - (k == 0 ? u_prev_(i) : 0.0);
     }
 
-  // [G −E] ≤ y_max − y_free and [−G −E] ≤ y_free − y_min on the bounded outputs; an unbounded
-  // side gets b = +∞ and the QP skips its row. G is written by columns (contiguous copies).
+  // [G −E] ≤ y_max − y_free and its mirror [−G −E] ≤ y_free − y_min on the bounded outputs; an
+  // unbounded side gets b = +∞ and the QP skips its row. G is written by columns (contiguous copies).
   const int k = static_cast<int>(bounded_outputs_.size());
   if (k == 0) return;
   const int hi0 = 4 * nu + ns_, lo0 = hi0 + np_ * k;
-  response_.write_band(1.0, A_.block(hi0, 0, np_ * k, nu));
-  response_.write_band(-1.0, A_.block(lo0, 0, np_ * k, nu));
+  response_.write_band(A_.block(hi0, 0, np_ * k, nu));
   for (int r = 0; r < np_; ++r)
     for (int c = 0; c < k; ++c) {
       const int o = bounded_outputs_(c);
@@ -408,8 +406,9 @@ void Spc::plan() {
   predictor_.free_response(window_, y_free_);
   build_qp();
   DenseQp& qp = this->qp();
-  const int nx = qp.num_variables(), rows = qp.num_constraints();
-  const QpStatus status = qp.solve(H_.topLeftCorner(nx, nx), g_.head(nx), A_.topLeftCorner(rows, nx), b_.head(rows));
+  const int nx = qp.num_variables();
+  const QpStatus status = qp.solve(H_.topLeftCorner(nx, nx), g_.head(nx), A_.topLeftCorner(qp.num_matrix_rows(), nx),
+                                   b_.head(qp.num_constraints()));
   report_.qp_status = status;
   report_.qp_iterations = qp.iterations();
   // the dead inputs sit where they are held (observe() may have put the applied value here)

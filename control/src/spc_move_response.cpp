@@ -127,14 +127,14 @@ void SpcMoveResponse::gather_bounded_rows() {
       }
 }
 
-void SpcMoveResponse::write_band(double sign, Eigen::Ref<Eigen::MatrixXd> out) const {
+void SpcMoveResponse::write_band(Eigen::Ref<Eigen::MatrixXd> out) const {
   const int k = static_cast<int>(bounded_outputs_.size());
   if (out.rows() != np_ * k || out.cols() != nc_ * m_live_)
     throw std::invalid_argument("SpcMoveResponse::write_band: out is (N_p·k) × (N_c·m_live)");
   for (int j = 0; j < nc_; ++j) {
     const Eigen::MatrixXd& x = j + 1 == nc_ ? step_b_ : markov_b_;
     const int len = (np_ - j) * k;
-    for (int i = 0; i < m_live_; ++i) out.col(j * m_live_ + i).segment(j * k, len) = sign * x.col(i).head(len);
+    for (int i = 0; i < m_live_; ++i) out.col(j * m_live_ + i).segment(j * k, len) = x.col(i).head(len);
   }
 }
 

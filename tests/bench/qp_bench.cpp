@@ -4,7 +4,9 @@
 // bounds, soft output bounds with one slack: 4 inputs → n = 21, 361 rows; 7 inputs → n = 36,
 // 421 rows. A 400-step closed loop (reference changes every 40 steps) is recorded once and
 // then replayed forwards and backwards, so that consecutive solves are always neighbouring
-// MPC steps: Warm is the production use, Cold the same problems from an empty active set.
+// MPC steps: Warm is the production use, Cold the same problems from an empty active set, and
+// WarmMirrored the warm solves with the lower output bounds passed as mirrors (QpMirror), as
+// the SPC passes them.
 // Random: generic random problems (many active rows), a harder case than the MPC.
 // Counters: per-solve median and maximum in µs, mean active-set changes and active-set size.
 #include <benchmark/benchmark.h>
@@ -23,13 +25,16 @@ using qp_test::Qp;
 
 struct Recording {
   Qp shared;                       // H, A fixed along the loop
+  QpMirror mirror;                 // the lower output bounds, as mirrors of the upper ones
   std::vector<Eigen::VectorXd> g, b;
 };
 
 Recording record_mpc(int inputs) {
-  qp_test::MpcSequence mpc(inputs, 2024u + static_cast<unsigned>(inputs));
+  qp_test::MpcSequence mpc(inputs, 2024u + static_cast<unsigned>(inputs),
+                           qp_test::MpcSequence::Rows::mirrored_last);
   Recording rec;
   rec.shared = mpc.qp();
+  rec.mirror = mpc.mirror();
   DenseQp solver(mpc.num_variables(), mpc.num_constraints());
   for (int step = 1; step <= 400; ++step) {
     rec.g.push_back(mpc.qp().g);
@@ -76,17 +81,20 @@ void run_sweep(benchmark::State& state, int count, DenseQp& solver, SolveOne sol
   state.counters["failures"] = double(failures);
 }
 
-void BM_QpMpc(benchmark::State& state, bool warm) {
+void BM_QpMpc(benchmark::State& state, bool warm, bool mirrored) {
   const Recording& rec = mpc_recording(static_cast<int>(state.range(0)));
   const Qp& qp = rec.shared;
+  const QpMirror mirror = mirrored ? rec.mirror : QpMirror{};
+  const auto A = qp.A.topRows(qp.A.rows() - mirror.rows);
   DenseQp solver(static_cast<int>(qp.H.rows()), static_cast<int>(qp.A.rows()),
-                 {.warm_start = warm});
+                 {.warm_start = warm}, mirror);
   run_sweep(state, static_cast<int>(rec.g.size()), solver,
-            [&](int k) { return solver.solve(qp.H, rec.g[k], qp.A, rec.b[k]); });
+            [&](int k) { return solver.solve(qp.H, rec.g[k], A, rec.b[k]); });
 }
 
-void BM_QpMpcWarm(benchmark::State& state) { BM_QpMpc(state, true); }
-void BM_QpMpcCold(benchmark::State& state) { BM_QpMpc(state, false); }
+void BM_QpMpcWarm(benchmark::State& state) { BM_QpMpc(state, true, false); }
+void BM_QpMpcCold(benchmark::State& state) { BM_QpMpc(state, false, false); }
+void BM_QpMpcWarmMirrored(benchmark::State& state) { BM_QpMpc(state, true, true); }
 
 void BM_QpRandomCold(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
@@ -102,6 +110,7 @@ void BM_QpRandomCold(benchmark::State& state) {
 
 BENCHMARK(BM_QpMpcWarm)->Arg(4)->Arg(7)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QpMpcCold)->Arg(4)->Arg(7)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_QpMpcWarmMirrored)->Arg(4)->Arg(7)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QpRandomCold)->Args({20, 360})->Args({35, 420})->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -22,6 +22,9 @@ TEST(QpAlloc, SolveDoesNotAllocate) {
     DenseQp warm(n, m);
     DenseQp cold(n, m, {.warm_start = false});
     DenseQp capped(n, m, {.max_iterations = 1, .warm_start = false});
+    qp_test::MpcSequence mirrored_mpc(inputs, 900u + static_cast<unsigned>(inputs),
+                                      qp_test::MpcSequence::Rows::mirrored_last);
+    DenseQp mirrored(n, m, {}, mirrored_mpc.mirror());
     // Inputs that end in every status, built before counting.
     qp_test::Random random(31);
     const Qp random_qp = qp_test::random_feasible_qp(random, n, m);
@@ -38,8 +41,12 @@ TEST(QpAlloc, SolveDoesNotAllocate) {
       ++statuses_seen[static_cast<int>(warm.solve(qp.H, qp.g, qp.A, qp.b))];
       ++statuses_seen[static_cast<int>(cold.solve(qp.H, qp.g, qp.A, qp.b))];
       ++statuses_seen[static_cast<int>(capped.solve(qp.H, qp.g, qp.A, qp.b))];
+      const Qp& mirrored_qp = mirrored_mpc.qp();
+      ++statuses_seen[static_cast<int>(
+          mirrored.solve(mirrored_qp.H, mirrored_qp.g, mirrored_mpc.matrix_without_mirrors(), mirrored_qp.b))];
       counter.pause();  // the test harness's own plant step may allocate
       mpc.advance(warm.solution(), step);
+      mirrored_mpc.advance(mirrored.solution(), step);
       counter.resume();
     }
     for (const Qp* qp : std::array<const Qp*, 3>{&random_qp, &infeasible, &indefinite}) {

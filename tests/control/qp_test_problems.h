@@ -13,6 +13,8 @@
 #include <random>
 #include <vector>
 
+#include "control/qp.h"
+
 namespace b747::control::qp_test {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -56,13 +58,17 @@ enum class Vertex { generic, degenerate };
 // that a random point x_f is feasible, strictly for a generic problem, and with about a third of
 // the rows through x_f for a degenerate one (so the optimum is often a vertex lying on more than
 // n rows, where the multipliers are not unique); g pulls the unconstrained minimiser far
-// outside, so that many rows end up active.
+// outside, so that many rows end up active. With a mirror, the last mirror.rows rows are the
+// mirror images of the rows before them (as QpMirror defines them).
 inline Qp random_feasible_qp(Random& random, int n, int m, double delta = 1e-2,
-                             Vertex vertex = Vertex::generic) {
+                             Vertex vertex = Vertex::generic, QpMirror mirror = {}) {
   Qp qp;
   const Eigen::MatrixXd M = random.uniform_matrix(n, n);
   qp.H = M.transpose() * M / n + delta * Eigen::MatrixXd::Identity(n, n);
   qp.A = random.uniform_matrix(m, n);
+  const int p = mirror.rows, c = mirror.columns;
+  qp.A.bottomRows(p) = qp.A.middleRows(m - 2 * p, p);
+  qp.A.bottomLeftCorner(p, c) *= -1.0;
   const Eigen::VectorXd x_feasible = random.uniform_vector(n);
   qp.b = qp.A * x_feasible;
   for (int i = 0; i < m; ++i) {
@@ -154,11 +160,15 @@ inline std::optional<Eigen::VectorXd> brute_force_minimiser(const Qp& qp) {
 // x = [u_t … u_{t+N_c−1}; ε], cost ‖ŷ − r‖² + ρ_u‖u‖² + ρ_Δ‖Δu‖² + ρ₂ε² + ρ₁ε, hard u and Δu
 // bounds and soft output bounds. H and A are fixed; g and b change each step with the plant
 // state, the previous input and the reference, so consecutive problems vary slowly.
+// Rows: u, −u, Δu, −Δu bounds, then the upper output bounds [G −1], the lower ones [−G −1] and
+// ε ≥ 0; with Rows::mirrored_last, ε ≥ 0 comes before the output bounds, so that the lower ones
+// are the mirrors (QpMirror) of the upper ones and solve() may take A without them.
 class MpcSequence {
  public:
   static constexpr int kOutputs = 7, kStates = 8, kControlHorizon = 5, kPredictionHorizon = 20;
+  enum class Rows { slack_last, mirrored_last };
 
-  MpcSequence(int num_inputs, std::uint64_t seed)
+  MpcSequence(int num_inputs, std::uint64_t seed, Rows rows = Rows::slack_last)
       : mu_(num_inputs), random_(seed) {
     // Plant: 2×2 rotation blocks with radius 0.85-0.97, random B and C.
     Ap_.setZero(kStates, kStates);
@@ -177,6 +187,8 @@ class MpcSequence {
     const int nu = kControlHorizon * mu_, l = kOutputs, np = kPredictionHorizon;
     n_ = nu + 1;
     m_ = 4 * nu + 2 * np * l + 1;
+    slack_row_ = rows == Rows::slack_last ? m_ - 1 : 4 * nu;
+    upper0_ = rows == Rows::slack_last ? 4 * nu : 4 * nu + 1;
     // Free-response matrix O (y_{t+k} = C A^k x_t) and the blocked forced response G.
     O_.setZero(np * l, kStates);
     G_.setZero(np * l, nu);
@@ -209,10 +221,10 @@ class MpcSequence {
     qp_.A.block(nu, 0, nu, nu) = -I;
     qp_.A.block(2 * nu, 0, nu, nu) = S;
     qp_.A.block(3 * nu, 0, nu, nu) = -S;
-    qp_.A.block(4 * nu, 0, np * l, nu) = G_;
-    qp_.A.block(4 * nu + np * l, 0, np * l, nu) = -G_;
-    qp_.A.block(4 * nu, nu, 2 * np * l, 1).setConstant(-1.0);
-    qp_.A(m_ - 1, nu) = -1.0;
+    qp_.A.block(upper0_, 0, np * l, nu) = G_;
+    qp_.A.block(upper0_ + np * l, 0, np * l, nu) = -G_;
+    qp_.A.block(upper0_, nu, 2 * np * l, 1).setConstant(-1.0);
+    qp_.A(slack_row_, nu) = -1.0;
     qp_.g.setZero(n_);
     qp_.b.setZero(m_);
     update_problem();
@@ -221,6 +233,9 @@ class MpcSequence {
   int num_variables() const { return n_; }
   int num_constraints() const { return m_; }
   const Qp& qp() const { return qp_; }
+  // With Rows::mirrored_last: the lower output bounds as mirrors, and A without them.
+  QpMirror mirror() const { return {kPredictionHorizon * kOutputs, n_ - 1}; }
+  auto matrix_without_mirrors() const { return qp_.A.topRows(m_ - mirror().rows); }
 
   // Applies the first move of a solution, advances the plant one step, and forms the next QP.
   void advance(const Eigen::VectorXd& solution, int step) {
@@ -251,13 +266,13 @@ class MpcSequence {
     qp_.b.segment(nu, nu).setConstant(kUMax);
     qp_.b.segment(2 * nu, nu) = Eu + Eigen::VectorXd::Constant(nu, kDuMax);
     qp_.b.segment(3 * nu, nu) = -Eu + Eigen::VectorXd::Constant(nu, kDuMax);
-    qp_.b.segment(4 * nu, np * l) = Eigen::VectorXd::Constant(np * l, kYMax) - y_free;
-    qp_.b.segment(4 * nu + np * l, np * l) = Eigen::VectorXd::Constant(np * l, kYMax) + y_free;
-    qp_.b(m_ - 1) = 0.0;
+    qp_.b.segment(upper0_, np * l) = Eigen::VectorXd::Constant(np * l, kYMax) - y_free;
+    qp_.b.segment(upper0_ + np * l, np * l) = Eigen::VectorXd::Constant(np * l, kYMax) + y_free;
+    qp_.b(slack_row_) = 0.0;
   }
 
   int mu_;
-  int n_ = 0, m_ = 0;
+  int n_ = 0, m_ = 0, slack_row_ = 0, upper0_ = 0;
   Random random_;
   Eigen::MatrixXd Ap_, Bp_, Cp_, O_, G_, S_delta_;
   Eigen::VectorXd state_, u_previous_, reference_;

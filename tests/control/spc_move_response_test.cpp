@@ -76,8 +76,8 @@ TEST(SpcMoveResponse, EqualsTheDensePredictionMatrix) {
 
     MatrixXd band = MatrixXd::Zero(z.np * z.l + 3, nu + 2);  // into a block of a larger matrix
     response.set_bounded_outputs(Eigen::VectorXi::LinSpaced(z.l, 0, z.l - 1));
-    response.write_band(-1.0, band.block(2, 1, z.np * z.l, nu));
-    EXPECT_LT(relative_error(band.block(2, 1, z.np * z.l, nu), -G), 1e-12);
+    response.write_band(band.block(2, 1, z.np * z.l, nu));
+    EXPECT_LT(relative_error(band.block(2, 1, z.np * z.l, nu), G), 1e-12);
     EXPECT_EQ(band.topRows(2).squaredNorm() + band.bottomRows(1).squaredNorm() + band.col(0).squaredNorm() +
                   band.col(nu + 1).squaredNorm(), 0.0);
 
@@ -88,7 +88,7 @@ TEST(SpcMoveResponse, EqualsTheDensePredictionMatrix) {
     response.set_bounded_outputs(some);
     response.set_markov(h);
     MatrixXd rows = MatrixXd::Zero(z.np * 2, nu), rows_dense(z.np * 2, nu);
-    response.write_band(1.0, rows);
+    response.write_band(rows);
     for (int r = 0; r < z.np; ++r)
       for (int c = 0; c < 2; ++c) rows_dense.row(r * 2 + c) = G.row(r * z.l + some(c));
     EXPECT_LT(relative_error(rows, rows_dense), 1e-12);
@@ -141,7 +141,7 @@ TEST(SpcMoveResponse, LiveInputsKeepTheirColumnsOfTheDensePredictionMatrix) {
   EXPECT_LT(relative_error(y, y0 + G_live * x), 1e-12);
 
   MatrixXd rows = MatrixXd::Zero(np * 2, nu), rows_dense(np * 2, nu);
-  response.write_band(1.0, rows);
+  response.write_band(rows);
   for (int r = 0; r < np; ++r)
     for (int c = 0; c < 2; ++c) rows_dense.row(r * 2 + c) = G_live.row(r * l + bounded(c));
   EXPECT_LT(relative_error(rows, rows_dense), 1e-12);
@@ -168,7 +168,7 @@ TEST(SpcMoveResponse, RejectsBadSizes) {
   EXPECT_THROW(response.set_bounded_outputs(Eigen::VectorXi::Constant(1, 3)), std::invalid_argument);
   response.set_bounded_outputs(Eigen::VectorXi::Constant(2, 0));
   MatrixXd band = MatrixXd::Zero(5, 4);
-  EXPECT_THROW(response.write_band(1.0, band), std::invalid_argument);  // needs N_p·k = 10 rows
+  EXPECT_THROW(response.write_band(band), std::invalid_argument);  // needs N_p·k = 10 rows
 }
 
 }  // namespace

@@ -3,6 +3,13 @@
 //   minimise   ½ xᵀ H x + gᵀ x     over x ∈ ℝⁿ
 //   subject to A x ≤ b              (m rows; a row with b = +∞ is inactive and never added)
 //
+// A two-sided soft bound l − ε ≤ cᵀu ≤ h + ε is the row pair [c e] ≤ h, [−c e] ≤ −l, whose
+// coefficients agree up to the sign of c. A QpMirror passes such pairs once: the last `rows` rows
+// of the matrix given to solve() also stand for their mirror images, the rows with their first
+// `columns` coefficients negated. The mirrors are constraints m − rows … m − 1, in the order of
+// the rows they mirror, so b, multipliers() and active_set() count m constraints while the
+// matrix has m − rows.
+//
 // H must be symmetric positive definite (only its lower triangle is read). The algorithm is the
 // Goldfarb–Idnani dual active-set method, warm-started from the previous solve's active set when
 // one exists. A status says how a solve ended; only misuse (wrong sizes) throws. solution(),
@@ -26,6 +33,11 @@ enum class QpStatus {
 
 const char* to_string(QpStatus status);
 
+struct QpMirror {
+  int rows = 0;     // mirrored rows, the last of the matrix
+  int columns = 0;  // leading columns whose sign a mirror flips
+};
+
 struct QpSettings {
   int max_iterations = 200;        // active-set changes (adds + drops) per solve, ≥ 0
   double feasibility_tol = 1e-9;   // accepted violation (a_iᵀx − b_i)/‖a_i‖, a distance in x
@@ -34,9 +46,9 @@ struct QpSettings {
 
 class DenseQp {
  public:
-  DenseQp(int num_variables, int num_constraints, QpSettings settings = {});
+  DenseQp(int num_variables, int num_constraints, QpSettings settings = {}, QpMirror mirror = {});
 
-  // Throws std::invalid_argument unless H is n×n, g n, A m×n, b m (the constructor's n, m).
+  // Throws std::invalid_argument unless H is n×n, g n, A (m − mirror rows)×n, b m.
   QpStatus solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
                  const Eigen::Ref<const Eigen::VectorXd>& g,
                  const Eigen::Ref<const Eigen::MatrixXd>& A,
@@ -56,6 +68,7 @@ class DenseQp {
 
   int num_variables() const { return n_; }
   int num_constraints() const { return m_; }
+  int num_matrix_rows() const { return m_ - mirror_.rows; }  // rows of the A that solve() takes
   const QpSettings& settings() const { return settings_; }
 
  private:
@@ -72,6 +85,7 @@ class DenseQp {
                             const Eigen::Ref<const Eigen::VectorXd>& b);
   // Ax_ = A x and the squared row norms into inv_row_norm_, in one pass over A.
   void product_and_row_norms(const Eigen::Ref<const Eigen::MatrixXd>& A);
+  void product(const Eigen::Ref<const Eigen::MatrixXd>& A);  // Ax_ = A x
   // From the squared row norms in inv_row_norm_: skipped rows, 1/‖a_i‖ and b_i/‖a_i‖.
   QpStatus classify_rows(const Eigen::Ref<const Eigen::VectorXd>& b);
   void load_warm_start(const Eigen::Ref<const Eigen::VectorXd>& g,
@@ -89,6 +103,7 @@ class DenseQp {
   int n_;
   int m_;
   QpSettings settings_;
+  QpMirror mirror_;
 
   Eigen::MatrixXd U_;  // upper Cholesky factor, H = UᵀU (U = Lᵀ)
   Eigen::MatrixXd J_;  // L⁻ᵀQ: columns [0, q) span the active normals, [q, n) their complement

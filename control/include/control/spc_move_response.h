@@ -43,11 +43,11 @@ class SpcMoveResponse {
   // The outputs whose rows of G write_band writes (k of them, any order; none at construction).
   // Allocates: call it when the output bounds change, not every sample.
   void set_bounded_outputs(const Eigen::Ref<const Eigen::VectorXi>& outputs);
-  // Those rows of G, times sign, into the (N_p·k) × (N_c·m_live) block out: row r·k + c is row
+  // Those rows of G into the (N_p·k) × (N_c·m_live) block out: row r·k + c is row
   // r·l + outputs(c) of G. Column j·m_live + i is live column i of X shifted down by j row blocks, a
   // contiguous copy; only that band is written, and the entries above it (row blocks r < j) must
   // be zero already and stay so.
-  void write_band(double sign, Eigen::Ref<Eigen::MatrixXd> out) const;
+  void write_band(Eigen::Ref<Eigen::MatrixXd> out) const;
 
   // Step response S (N_p·l) × m (every input, live or not), block n−1 = S_n: the response to
   // an input held from t on.
