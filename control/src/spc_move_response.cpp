@@ -13,13 +13,17 @@ SpcMoveResponse::SpcMoveResponse(int num_inputs, int num_outputs, int prediction
   if (m_ < 1 || l_ < 1 || nc_ < 1 || nc_ > np_ || output_weight.size() != l_ || (output_weight.array() < 0.0).any())
     throw std::invalid_argument("SpcMoveResponse: need m, l >= 1, 1 <= N_c <= N_p, l weights >= 0");
   lw_ = static_cast<int>((output_weight.array() > 0.0).count());
-  weighted_outputs_.resize(lw_);
-  sqrt_q_.resize(lw_);
+  weighted_rows_.resize(np_ * lw_);
+  weighted_scale_.resize(np_ * lw_);
   for (int o = 0, k = 0; o < l_; ++o)
     if (output_weight(o) > 0.0) {
-      weighted_outputs_(k) = o;
-      sqrt_q_(k++) = std::sqrt(output_weight(o));
+      for (int d = 0; d < np_; ++d) {
+        weighted_rows_(d * lw_ + k) = d * l_ + o;
+        weighted_scale_(d * lw_ + k) = std::sqrt(output_weight(o));
+      }
+      ++k;
     }
+  running_sum_.setZero(l_);
   live_inputs_ = Eigen::VectorXi::LinSpaced(m_, 0, m_ - 1);
   markov_.setZero(np_ * l_, m_);
   step_.setZero(np_ * l_, m_);
@@ -41,26 +45,27 @@ void SpcMoveResponse::set_live_inputs(const Eigen::Ref<const Eigen::VectorXi>& i
 void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov) {
   if (markov.rows() != np_ * l_ || markov.cols() != m_)
     throw std::invalid_argument("SpcMoveResponse::set_markov: (N_p·l) × m");
-  // Column by column (every matrix here is column-major). S_d = S_{d−1} + h_d as one running sum
-  // per output: a pass that read S[i − l] back would wait on the stores it has just made.
+  // Column by column (every matrix here is column-major). S_d = S_{d−1} + h_d with the l running
+  // sums kept apart: a pass that read S_{d−1} back would load across the stores just made (l is
+  // odd), and one chain per output at a time would wait on each addition.
   markov_ = markov;
+  double* sum = running_sum_.data();
   for (int c = 0; c < m_; ++c) {
     const double* h = &markov_(0, c);
     double* S = &step_(0, c);
-    for (int i = 0; i < l_; ++i) {
-      double sum = S[i] = h[i];
-      for (int d = 1; d < np_; ++d) S[d * l_ + i] = sum += h[d * l_ + i];
-    }
+    for (int i = 0; i < l_; ++i) S[i] = sum[i] = h[i];
+    for (int d = 1; d < np_; ++d)
+      for (int i = 0; i < l_; ++i) S[d * l_ + i] = sum[i] += h[d * l_ + i];
   }
+  const Eigen::Index ts = markov_wt_.outerStride();
   for (int c = 0; c < m_live_; ++c) {
     const double* h = &markov_(0, live_inputs_(c));
     const double* S = &step_(0, live_inputs_(c));
-    for (int d = 0; d < np_; ++d)
-      for (int k = 0; k < lw_; ++k) {
-        const int from = d * l_ + weighted_outputs_(k), to = d * lw_ + k;
-        markov_w_(to, c) = markov_wt_(c, to) = sqrt_q_(k) * h[from];
-        step_w_(to, c) = step_wt_(c, to) = sqrt_q_(k) * S[from];
-      }
+    double *h_w = &markov_w_(0, c), *S_w = &step_w_(0, c), *h_wt = &markov_wt_(c, 0), *S_wt = &step_wt_(c, 0);
+    for (int t = 0; t < np_ * lw_; ++t) {
+      h_w[t] = h_wt[t * ts] = weighted_scale_(t) * h[weighted_rows_(t)];
+      S_w[t] = S_wt[t * ts] = weighted_scale_(t) * S[weighted_rows_(t)];
+    }
   }
   gather_bounded_rows();
 }
@@ -92,8 +97,7 @@ void SpcMoveResponse::add_gram(const Eigen::Ref<const Eigen::MatrixXd>& H0, Eige
 }
 
 void SpcMoveResponse::weighted_gradient(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::VectorXd> g) {
-  for (int d = 0; d < np_; ++d)
-    for (int k = 0; k < lw_; ++k) e_w_(d * lw_ + k) = sqrt_q_(k) * e(d * l_ + weighted_outputs_(k));
+  for (int t = 0; t < np_ * lw_; ++t) e_w_(t) = weighted_scale_(t) * e(weighted_rows_(t));
   // g_j = Σ_{d ≤ N_p−j} X_dᵀ Q e_{d+j}
   for (int j = 0; j < nc_; ++j) {
     const Eigen::MatrixXd& x_wt = j + 1 < nc_ ? markov_wt_ : step_wt_;
@@ -111,24 +115,30 @@ void SpcMoveResponse::add_response(const Eigen::Ref<const Eigen::VectorXd>& x, E
 void SpcMoveResponse::set_bounded_outputs(const Eigen::Ref<const Eigen::VectorXi>& outputs) {
   if ((outputs.array() < 0).any() || (outputs.array() >= l_).any())
     throw std::invalid_argument("SpcMoveResponse::set_bounded_outputs: outputs in [0, l)");
-  bounded_outputs_ = outputs;
-  markov_b_.setZero(np_ * outputs.size(), m_);
-  step_b_.setZero(np_ * outputs.size(), m_);
+  const int k = static_cast<int>(outputs.size());
+  bounded_ = k;
+  bounded_rows_.resize(np_ * k);
+  for (int d = 0; d < np_; ++d)
+    for (int o = 0; o < k; ++o) bounded_rows_(d * k + o) = d * l_ + outputs(o);
+  markov_b_.setZero(np_ * k, m_);
+  step_b_.setZero(np_ * k, m_);
   gather_bounded_rows();
 }
 
 void SpcMoveResponse::gather_bounded_rows() {
-  const int k = static_cast<int>(bounded_outputs_.size());
-  for (int c = 0; c < m_live_; ++c)
-    for (int d = 0; d < np_; ++d)
-      for (int o = 0; o < k; ++o) {
-        markov_b_(d * k + o, c) = markov_(d * l_ + bounded_outputs_(o), live_inputs_(c));
-        step_b_(d * k + o, c) = step_(d * l_ + bounded_outputs_(o), live_inputs_(c));
-      }
+  for (int c = 0; c < m_live_; ++c) {
+    const double* h = &markov_(0, live_inputs_(c));
+    const double* S = &step_(0, live_inputs_(c));
+    double *h_b = &markov_b_(0, c), *S_b = &step_b_(0, c);
+    for (Eigen::Index r = 0; r < bounded_rows_.size(); ++r) {
+      h_b[r] = h[bounded_rows_(r)];
+      S_b[r] = S[bounded_rows_(r)];
+    }
+  }
 }
 
 void SpcMoveResponse::write_band(Eigen::Ref<Eigen::MatrixXd> out) const {
-  const int k = static_cast<int>(bounded_outputs_.size());
+  const int k = bounded_;
   if (out.rows() != np_ * k || out.cols() != nc_ * m_live_)
     throw std::invalid_argument("SpcMoveResponse::write_band: out is (N_p·k) × (N_c·m_live)");
   for (int j = 0; j < nc_; ++j) {
