@@ -66,7 +66,6 @@ DenseQp::DenseQp(int num_variables, int num_constraints, QpSettings settings, Qp
   if (m_ < 0) throw std::invalid_argument("DenseQp: negative number of constraints");
   if (mirror_.rows < 0 || 2 * mirror_.rows > m_ || mirror_.columns < 0 || mirror_.columns > n_)
     throw std::invalid_argument("DenseQp: a mirror needs 0 <= rows <= m/2 and 0 <= columns <= n");
-  if (mirror_.rows == 0) mirror_.columns = n_;  // the products then sweep all columns at once
   if (settings_.max_iterations < 0) throw std::invalid_argument("DenseQp: max_iterations < 0");
   if (!(settings_.feasibility_tol > 0.0)) {
     throw std::invalid_argument("DenseQp: feasibility_tol must be positive");
@@ -230,39 +229,39 @@ void DenseQp::start_from_empty_set(const Eigen::Ref<const Eigen::VectorXd>& g,
 void DenseQp::product_and_row_norms(const Eigen::Ref<const Eigen::MatrixXd>& A) {
   // Reading A dominates the cost at these sizes, so the squared row norms share the first pass
   // over A with the first product Ax, four columns per sweep to cut loads and stores of the
-  // m-vectors by four. A mirror takes its rows' negated share of the leading columns.
-  const int rows = num_matrix_rows(), p = mirror_.rows, c = mirror_.columns;
+  // m-vectors by four.
+  const int rows = num_matrix_rows();
   auto Ax = Ax_.head(rows);
   auto norm_sq = inv_row_norm_.head(rows);
   Ax.setZero();
   norm_sq.setZero();
-  const auto sweep = [&](int from, int to) {
-    int j = from;
-    for (; j + 4 <= to; j += 4) {
-      Ax += x_(j) * A.col(j) + x_(j + 1) * A.col(j + 1) + x_(j + 2) * A.col(j + 2) +
-            x_(j + 3) * A.col(j + 3);
-      norm_sq += A.col(j).cwiseAbs2() + A.col(j + 1).cwiseAbs2() + A.col(j + 2).cwiseAbs2() +
-                 A.col(j + 3).cwiseAbs2();
-    }
-    for (; j < to; ++j) {
-      Ax += x_(j) * A.col(j);
-      norm_sq += A.col(j).cwiseAbs2();
-    }
-  };
-  sweep(0, c);
-  Ax_.tail(p) = -Ax.tail(p);
-  sweep(c, n_);
-  Ax_.tail(p).noalias() += A.bottomRows(p).rightCols(n_ - c) * x_.tail(n_ - c);
-  inv_row_norm_.tail(p) = norm_sq.tail(p);
+  int j = 0;
+  for (; j + 4 <= n_; j += 4) {
+    Ax += x_(j) * A.col(j) + x_(j + 1) * A.col(j + 1) + x_(j + 2) * A.col(j + 2) +
+          x_(j + 3) * A.col(j + 3);
+    norm_sq += A.col(j).cwiseAbs2() + A.col(j + 1).cwiseAbs2() + A.col(j + 2).cwiseAbs2() +
+               A.col(j + 3).cwiseAbs2();
+  }
+  for (; j < n_; ++j) {
+    Ax += x_(j) * A.col(j);
+    norm_sq += A.col(j).cwiseAbs2();
+  }
+  inv_row_norm_.tail(mirror_.rows) = norm_sq.tail(mirror_.rows);
+  add_mirrors(A);
 }
 
 void DenseQp::product(const Eigen::Ref<const Eigen::MatrixXd>& A) {
-  const int rows = num_matrix_rows(), p = mirror_.rows, c = mirror_.columns;
-  auto Ax = Ax_.head(rows);
-  Ax.noalias() = A.leftCols(c) * x_.head(c);
-  Ax_.tail(p) = -Ax.tail(p);
-  Ax.noalias() += A.rightCols(n_ - c) * x_.tail(n_ - c);
-  Ax_.tail(p).noalias() += A.bottomRows(p).rightCols(n_ - c) * x_.tail(n_ - c);
+  Ax_.head(num_matrix_rows()).noalias() = A * x_;
+  add_mirrors(A);
+}
+
+void DenseQp::add_mirrors(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+  // [−c e]x = 2·ex − [c e]x: the rows of A are multiplied as if there were no mirrors, and a
+  // mirror reads only its row's unflipped columns again.
+  const int p = mirror_.rows, c = mirror_.columns;
+  auto mirrors = Ax_.tail(p);
+  mirrors.noalias() = A.bottomRows(p).rightCols(n_ - c) * x_.tail(n_ - c);
+  mirrors = 2.0 * mirrors - Ax_.segment(num_matrix_rows() - p, p);
 }
 
 bool DenseQp::factorize(const Eigen::Ref<const Eigen::MatrixXd>& H) {

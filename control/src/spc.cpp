@@ -120,7 +120,8 @@ void Spc::find_live_inputs() {
 void Spc::allocate_qp() {
   const int nu = nc_ * m_, k = static_cast<int>(bounded_outputs_.size());
   const int ns = params_.slack_per_output && k > 0 ? k : 1;
-  const int nx = nu + ns, rows = 4 * nu + ns + 2 * np_ * k, matrix_rows = rows - np_ * k;  // mirrors: no rows
+  // the lower output bounds are the QP's mirrors of the upper ones, not rows of A
+  const int nx = nu + ns, rows = 4 * nu + ns + 2 * np_ * k, matrix_rows = rows - np_ * k;
   const int max_dead = params_.dead_input_window > 0 ? std::clamp(params_.dead_input_max, 0, m_) : 0;
   std::vector<DenseQp> qps;
   qps.reserve(static_cast<std::size_t>(max_dead) + 1);

@@ -46,8 +46,9 @@ void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov
   if (markov.rows() != np_ * l_ || markov.cols() != m_)
     throw std::invalid_argument("SpcMoveResponse::set_markov: (N_p·l) × m");
   // Column by column (every matrix here is column-major). S_d = S_{d−1} + h_d with the l running
-  // sums kept apart: a pass that read S_{d−1} back would load across the stores just made (l is
-  // odd), and one chain per output at a time would wait on each addition.
+  // sums kept apart: a pass that read S_{d−1} back would load across the stores just made
+  // (unless l is a multiple of the vector width), and one chain per output at a time would wait
+  // on each addition.
   markov_ = markov;
   double* sum = running_sum_.data();
   for (int c = 0; c < m_; ++c) {
@@ -57,14 +58,15 @@ void SpcMoveResponse::set_markov(const Eigen::Ref<const Eigen::MatrixXd>& markov
     for (int d = 1; d < np_; ++d)
       for (int i = 0; i < l_; ++i) S[d * l_ + i] = sum[i] += h[d * l_ + i];
   }
-  const Eigen::Index ts = markov_wt_.outerStride();
+  // raw pointers, offset only where an entry exists (an empty block has no data)
+  const Eigen::Index ts = markov_wt_.outerStride(), ws = markov_w_.outerStride();
+  double *h_w = markov_w_.data(), *S_w = step_w_.data(), *h_wt = markov_wt_.data(), *S_wt = step_wt_.data();
   for (int c = 0; c < m_live_; ++c) {
     const double* h = &markov_(0, live_inputs_(c));
     const double* S = &step_(0, live_inputs_(c));
-    double *h_w = &markov_w_(0, c), *S_w = &step_w_(0, c), *h_wt = &markov_wt_(c, 0), *S_wt = &step_wt_(c, 0);
     for (int t = 0; t < np_ * lw_; ++t) {
-      h_w[t] = h_wt[t * ts] = weighted_scale_(t) * h[weighted_rows_(t)];
-      S_w[t] = S_wt[t * ts] = weighted_scale_(t) * S[weighted_rows_(t)];
+      h_w[c * ws + t] = h_wt[c + t * ts] = weighted_scale_(t) * h[weighted_rows_(t)];
+      S_w[c * ws + t] = S_wt[c + t * ts] = weighted_scale_(t) * S[weighted_rows_(t)];
     }
   }
   gather_bounded_rows();
@@ -116,7 +118,7 @@ void SpcMoveResponse::set_bounded_outputs(const Eigen::Ref<const Eigen::VectorXi
   if ((outputs.array() < 0).any() || (outputs.array() >= l_).any())
     throw std::invalid_argument("SpcMoveResponse::set_bounded_outputs: outputs in [0, l)");
   const int k = static_cast<int>(outputs.size());
-  bounded_ = k;
+  num_bounded_ = k;
   bounded_rows_.resize(np_ * k);
   for (int d = 0; d < np_; ++d)
     for (int o = 0; o < k; ++o) bounded_rows_(d * k + o) = d * l_ + outputs(o);
@@ -126,19 +128,20 @@ void SpcMoveResponse::set_bounded_outputs(const Eigen::Ref<const Eigen::VectorXi
 }
 
 void SpcMoveResponse::gather_bounded_rows() {
+  const Eigen::Index bs = markov_b_.outerStride();
+  double *h_b = markov_b_.data(), *S_b = step_b_.data();
   for (int c = 0; c < m_live_; ++c) {
     const double* h = &markov_(0, live_inputs_(c));
     const double* S = &step_(0, live_inputs_(c));
-    double *h_b = &markov_b_(0, c), *S_b = &step_b_(0, c);
     for (Eigen::Index r = 0; r < bounded_rows_.size(); ++r) {
-      h_b[r] = h[bounded_rows_(r)];
-      S_b[r] = S[bounded_rows_(r)];
+      h_b[c * bs + r] = h[bounded_rows_(r)];
+      S_b[c * bs + r] = S[bounded_rows_(r)];
     }
   }
 }
 
 void SpcMoveResponse::write_band(Eigen::Ref<Eigen::MatrixXd> out) const {
-  const int k = bounded_;
+  const int k = num_bounded_;
   if (out.rows() != np_ * k || out.cols() != nc_ * m_live_)
     throw std::invalid_argument("SpcMoveResponse::write_band: out is (N_p·k) × (N_c·m_live)");
   for (int j = 0; j < nc_; ++j) {

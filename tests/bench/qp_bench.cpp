@@ -29,12 +29,11 @@ struct Recording {
   std::vector<Eigen::VectorXd> g, b;
 };
 
-Recording record_mpc(int inputs) {
-  qp_test::MpcSequence mpc(inputs, 2024u + static_cast<unsigned>(inputs),
-                           qp_test::MpcSequence::Rows::mirrored_last);
+Recording record_mpc(int inputs, qp_test::MpcSequence::Rows rows) {
+  qp_test::MpcSequence mpc(inputs, 2024u + static_cast<unsigned>(inputs), rows);
   Recording rec;
   rec.shared = mpc.qp();
-  rec.mirror = mpc.mirror();
+  if (rows == qp_test::MpcSequence::Rows::mirrored_last) rec.mirror = mpc.mirror();
   DenseQp solver(mpc.num_variables(), mpc.num_constraints());
   for (int step = 1; step <= 400; ++step) {
     rec.g.push_back(mpc.qp().g);
@@ -45,9 +44,12 @@ Recording record_mpc(int inputs) {
   return rec;
 }
 
-const Recording& mpc_recording(int inputs) {
-  static const Recording four = record_mpc(4);
-  static const Recording seven = record_mpc(7);
+// The written-out problems keep the slack row last, as the figures in docs/qp.md were measured.
+const Recording& mpc_recording(int inputs, bool mirrored) {
+  using Rows = qp_test::MpcSequence::Rows;
+  static const Recording four = record_mpc(4, Rows::slack_last), seven = record_mpc(7, Rows::slack_last);
+  static const Recording four_m = record_mpc(4, Rows::mirrored_last), seven_m = record_mpc(7, Rows::mirrored_last);
+  if (mirrored) return inputs == 4 ? four_m : seven_m;
   return inputs == 4 ? four : seven;
 }
 
@@ -82,9 +84,9 @@ void run_sweep(benchmark::State& state, int count, DenseQp& solver, SolveOne sol
 }
 
 void BM_QpMpc(benchmark::State& state, bool warm, bool mirrored) {
-  const Recording& rec = mpc_recording(static_cast<int>(state.range(0)));
+  const Recording& rec = mpc_recording(static_cast<int>(state.range(0)), mirrored);
   const Qp& qp = rec.shared;
-  const QpMirror mirror = mirrored ? rec.mirror : QpMirror{};
+  const QpMirror mirror = rec.mirror;
   const auto A = qp.A.topRows(qp.A.rows() - mirror.rows);
   DenseQp solver(static_cast<int>(qp.H.rows()), static_cast<int>(qp.A.rows()),
                  {.warm_start = warm}, mirror);

@@ -4,6 +4,7 @@
 // the mirrors of the upper ones.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -21,8 +22,10 @@ using qp_test::Random;
 
 double max_abs_diff(const VectorXd& a, const VectorXd& b) { return (a - b).lpNorm<Eigen::Infinity>(); }
 
-std::vector<int> active_rows(const DenseQp& solver) {
-  return {solver.active_set().begin(), solver.active_set().end()};
+std::vector<int> active_rows(const DenseQp& solver) {  // as a set: the order of adds may differ
+  std::vector<int> rows(solver.active_set().begin(), solver.active_set().end());
+  std::sort(rows.begin(), rows.end());
+  return rows;
 }
 
 TEST(QpMirror, MirroredRowsSolveTheProblemWrittenOut) {
@@ -31,16 +34,19 @@ TEST(QpMirror, MirroredRowsSolveTheProblemWrittenOut) {
     QpMirror mirror;
   };
   // The SPC's own shape (the slack column unflipped), rows whose mirror is their negative
-  // (a band l ≤ aᵀx ≤ h), rows whose mirror is a copy (columns = 0: parallel rows), and a
-  // split in the middle.
+  // (a band l ≤ aᵀx ≤ h), rows whose mirror is a copy (columns = 0: parallel rows), a split in
+  // the middle, and every row of A mirrored (2·rows = m).
   const Case cases[] = {{36, 480, {200, 35}}, {31, 421, {200, 30}}, {20, 150, {60, 20}},
-                        {20, 150, {60, 0}},   {25, 200, {90, 11}}};
+                        {20, 150, {60, 0}},   {25, 200, {90, 11}},  {20, 160, {80, 19}}};
   Random random(41);
   int active_total = 0, mirrors_active = 0, problems = 0;
   for (const Case& c : cases)
     for (int k = 0; k < 40; ++k, ++problems) {
       const auto vertex = k % 2 == 0 ? qp_test::Vertex::generic : qp_test::Vertex::degenerate;
-      const Qp qp = qp_test::random_feasible_qp(random, c.n, c.m, k % 3 == 0 ? 1e-4 : 1e-2, vertex, c.mirror);
+      Qp qp = qp_test::random_feasible_qp(random, c.n, c.m, k % 3 == 0 ? 1e-4 : 1e-2, vertex, c.mirror);
+      // one-sided pairs: a row or its mirror switched off (b = +∞), about one in five of each
+      for (int i = c.m - 2 * c.mirror.rows; i < c.m; ++i)
+        if (random.uniform() < 0.2) qp.b(i) = qp_test::kInf;
       DenseQp written_out(c.n, c.m), mirrored(c.n, c.m, {}, c.mirror);
       ASSERT_EQ(mirrored.num_matrix_rows(), c.m - c.mirror.rows);
       ASSERT_EQ(written_out.solve(qp.H, qp.g, qp.A, qp.b), QpStatus::solved);

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <optional>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "control/qp.h"
@@ -169,7 +170,7 @@ class MpcSequence {
   enum class Rows { slack_last, mirrored_last };
 
   MpcSequence(int num_inputs, std::uint64_t seed, Rows rows = Rows::slack_last)
-      : mu_(num_inputs), random_(seed) {
+      : mu_(num_inputs), rows_(rows), random_(seed) {
     // Plant: 2×2 rotation blocks with radius 0.85-0.97, random B and C.
     Ap_.setZero(kStates, kStates);
     for (int k = 0; k < kStates; k += 2) {
@@ -234,7 +235,10 @@ class MpcSequence {
   int num_constraints() const { return m_; }
   const Qp& qp() const { return qp_; }
   // With Rows::mirrored_last: the lower output bounds as mirrors, and A without them.
-  QpMirror mirror() const { return {kPredictionHorizon * kOutputs, n_ - 1}; }
+  QpMirror mirror() const {
+    if (rows_ != Rows::mirrored_last) throw std::logic_error("MpcSequence::mirror: rows are not mirrored_last");
+    return {kPredictionHorizon * kOutputs, n_ - 1};
+  }
   auto matrix_without_mirrors() const { return qp_.A.topRows(m_ - mirror().rows); }
 
   // Applies the first move of a solution, advances the plant one step, and forms the next QP.
@@ -272,6 +276,7 @@ class MpcSequence {
   }
 
   int mu_;
+  Rows rows_;
   int n_ = 0, m_ = 0, slack_row_ = 0, upper0_ = 0;
   Random random_;
   Eigen::MatrixXd Ap_, Bp_, Cp_, O_, G_, S_delta_;

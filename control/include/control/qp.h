@@ -1,7 +1,7 @@
 // A dense convex QP solver on Eigen, sized once at construction (no allocation in solve()):
 //
 //   minimise   ½ xᵀ H x + gᵀ x     over x ∈ ℝⁿ
-//   subject to A x ≤ b              (m rows; a row with b = +∞ is inactive and never added)
+//   subject to A x ≤ b              (m constraints; one with b = +∞ is inactive and never added)
 //
 // A two-sided soft bound l − ε ≤ cᵀu ≤ h + ε is the row pair [c e] ≤ h, [−c e] ≤ −l, whose
 // coefficients agree up to the sign of c. A QpMirror passes such pairs once: the last `rows` rows
@@ -54,8 +54,8 @@ class DenseQp {
                  const Eigen::Ref<const Eigen::MatrixXd>& A,
                  const Eigen::Ref<const Eigen::VectorXd>& b);
 
-  // The last solved minimiser and its multipliers (λ ≥ 0, one per row of A; zero off the active
-  // set). Zero before the first successful solve.
+  // The last solved minimiser and its multipliers (λ ≥ 0, one per constraint, mirrors included;
+  // zero off the active set). Zero before the first successful solve.
   const Eigen::VectorXd& solution() const { return x_solved_; }
   const Eigen::VectorXd& multipliers() const { return lambda_solved_; }
   int iterations() const { return iterations_; }  // of the last call, whatever its status
@@ -86,6 +86,7 @@ class DenseQp {
   // Ax_ = A x and the squared row norms into inv_row_norm_, in one pass over A.
   void product_and_row_norms(const Eigen::Ref<const Eigen::MatrixXd>& A);
   void product(const Eigen::Ref<const Eigen::MatrixXd>& A);  // Ax_ = A x
+  void add_mirrors(const Eigen::Ref<const Eigen::MatrixXd>& A);  // the mirrors' Ax from their rows'
   // From the squared row norms in inv_row_norm_: skipped rows, 1/‖a_i‖ and b_i/‖a_i‖.
   QpStatus classify_rows(const Eigen::Ref<const Eigen::VectorXd>& b);
   void load_warm_start(const Eigen::Ref<const Eigen::VectorXd>& g,

@@ -62,8 +62,8 @@ class SpcMoveResponse {
   int m_, l_, np_, nc_, lw_;
   int m_live_;
   Eigen::VectorXi live_inputs_;  // first m_live_ entries
-  // Row d·l_w + k of the weighted blocks is row weighted_rows_ of h or S, times weighted_scale_
-  // (√q of that output); row d·k + o of the bounded ones is row bounded_rows_.
+  // Row t of the weighted blocks is row weighted_rows_(t) of h or S, times weighted_scale_(t) (√q
+  // of that output); row r of the bounded ones is row bounded_rows_(r).
   Eigen::VectorXi weighted_rows_;
   Eigen::VectorXd weighted_scale_;
   Eigen::VectorXd running_sum_;    // l: S_d of one input while it is summed
@@ -71,7 +71,7 @@ class SpcMoveResponse {
   // √Q-weighted rows of the weighted outputs, (N_p·l_w) × m, and the same transposed with the
   // rows padded for the tiled product (padded(m) × N_p·l_w); live columns first.
   Eigen::MatrixXd markov_w_, step_w_, markov_wt_, step_wt_;
-  int bounded_ = 0;  // k
+  int num_bounded_ = 0;  // k, the bounded outputs
   Eigen::VectorXi bounded_rows_;
   Eigen::MatrixXd markov_b_, step_b_;  // h and S at the bounded outputs' rows, (N_p·k) × m, live first
   Eigen::MatrixXd acc_;           // m × m running sum
