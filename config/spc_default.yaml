@@ -102,7 +102,11 @@ unanticipated:             # Table 1: aileron, spoiler, elevator, stabilizer, ru
     # drifted apart (elevator at +20, stabilizer at -10) and the pitch authority was gone
     input_weight: [1.0, 1.0, 1.0, 1.0e4, 1.0, 1.0, 1.0]   # aileron, spoiler, elevator, stabilizer, rudder, engines
     input_rate_weight: [1.0e4, 1.0e4, 3.0e3, 3.0e3, 1.0e4, 1.0e3, 1.0e3]
-  excitation_amplitude: [0.035, 0.035, 0.017, 0.009, 0.035, 0.03, 0.03]
+  # engines 0.1 EPR, as the nominal mode: at 0.03 the identified thrust -> airspeed response had
+  # the wrong sign, and the runaway flights that ran fast never descended; the dead-input test
+  # seeks each input within its travel, so an engine pair is no longer "stuck" beyond its
+  # maximum in the rudder's place (docs/closed-loop.md)
+  excitation_amplitude: [0.035, 0.035, 0.017, 0.009, 0.035, 0.1, 0.1]
   output_scale: [0.0175, 0.0175, 0.0175, 1.0, 0.0175, 0.0175, 10.0]
   output_min: [-0.61, -0.26, -.inf, 75, -0.09, -0.26, -.inf]
   output_max: [0.61, 0.35, .inf, 130, 0.21, 0.26, .inf]

@@ -1,5 +1,7 @@
 #include "control/dead_input_test.h"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace b747::control {
@@ -14,6 +16,15 @@ DeadInputTest::DeadInputTest(int num_inputs, int num_outputs, int past_horizon, 
   evidence_.setZero(m_);
   estimate_.setZero(m_);
   sums_.setZero(1 + 3 * m_);
+  travel_lo_.setConstant(m_, -std::numeric_limits<double>::infinity());
+  travel_hi_.setConstant(m_, std::numeric_limits<double>::infinity());
+}
+
+void DeadInputTest::set_travel(const Eigen::Ref<const Eigen::VectorXd>& lo, const Eigen::Ref<const Eigen::VectorXd>& hi) {
+  if (lo.size() != m_ || hi.size() != m_ || (lo.array() > hi.array()).any())
+    throw std::invalid_argument("DeadInputTest::set_travel: m bounds, lo <= hi");
+  travel_lo_ = lo;
+  travel_hi_ = hi;
 }
 
 void DeadInputTest::clear() {
@@ -53,8 +64,12 @@ void DeadInputTest::add(const SpcPredictor& predictor, const Eigen::Ref<const Ei
     const double ff = sums(1 + 3 * i), fb = sums(2 + 3 * i), bb = sums(3 + 3 * i);
     // b̃ = 0: the predictor gives input i no steady effect; H_i is then H_0 with input i's
     // moves removed, c is free
-    estimate_(i) = bb > 0.0 ? fb / bb : 0.0;
-    evidence_(i) = sums(0) - (bb > 0.0 ? ff - fb * fb / bb : ff);
+    const double free = bb > 0.0 ? fb / bb : 0.0;
+    estimate_(i) = std::clamp(free, travel_lo_(i), travel_hi_(i));
+    // the least-squares c within the input's travel; J_i(c) = ff − 2c·fb + c²·bb
+    const double j_i = estimate_(i) == free ? (bb > 0.0 ? ff - fb * fb / bb : ff)
+                                            : ff - 2.0 * estimate_(i) * fb + estimate_(i) * estimate_(i) * bb;
+    evidence_(i) = sums(0) - j_i;
   }
 }
 

@@ -246,6 +246,7 @@ void Spc::set_input_limits(const Eigen::Ref<const Eigen::VectorXd>& u_min,
   u_max_ = (u_max - u0_).cwiseQuotient(su_);
   du_min_ = rate_min.cwiseQuotient(su_);
   du_max_ = rate_max.cwiseQuotient(su_);
+  dead_test_.set_travel(u_min_, u_max_);
 }
 
 void Spc::set_output_limits(const Eigen::Ref<const Eigen::VectorXd>& y_min,

@@ -1,10 +1,12 @@
 // DeadInputTest against brute force: J_i(c) recomputed by re-predicting with input i's past
 // values replaced by c (SpcPredictor::predict_one), whitened by R22, and minimised exactly
-// (J_i is a parabola in c: three evaluations fix it).
+// (J_i is a parabola in c: three evaluations fix it), freely and within a travel.
 #include "control/dead_input_test.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <stdexcept>
 #include <vector>
 
 #include "spc_test_plants.h"
@@ -28,13 +30,14 @@ TEST(DeadInputTest, EvidenceAndEstimateEqualBruteForce) {
 
   DeadInputTest test(m, l, p, window);
   const int q = m + l;
-  std::vector<VectorXd> windows, outputs;
+  std::vector<VectorXd> windows, outputs, innovations;
   for (int t = 0; t < samples; ++t) {
     VectorXd w = normal.vector(p * q), y = normal.vector(l), y_hat(l);
     predictor.predict_one(w, y_hat);
     test.add(predictor, w, y - y_hat);
     windows.push_back(w);
     outputs.push_back(y);
+    innovations.push_back(y - y_hat);
   }
   ASSERT_TRUE(test.full());
 
@@ -53,14 +56,37 @@ TEST(DeadInputTest, EvidenceAndEstimateEqualBruteForce) {
   };
   const double J0 = whitened_energy(-1, 0.0);
   EXPECT_NEAR(test.innovation_energy(), J0, 1e-9 * J0);
+  VectorXd a(m), b(m), f0(m), c_star(m);  // J_i(c) = a c² + b c + f0
   for (int i = 0; i < m; ++i) {
-    const double f0 = whitened_energy(i, 0.0), f1 = whitened_energy(i, 1.0), f2 = whitened_energy(i, 2.0);
-    const double a = 0.5 * (f2 - 2.0 * f1 + f0), b = f1 - f0 - a;  // f(c) = a c² + b c + f0
-    const double c_star = -b / (2.0 * a);
-    const double J_i = f0 + b * c_star + a * c_star * c_star;
-    EXPECT_NEAR(test.estimate()(i), c_star, 1e-9 * (1.0 + std::abs(c_star))) << i;
+    f0(i) = whitened_energy(i, 0.0);
+    const double f1 = whitened_energy(i, 1.0), f2 = whitened_energy(i, 2.0);
+    a(i) = 0.5 * (f2 - 2.0 * f1 + f0(i));
+    b(i) = f1 - f0(i) - a(i);
+    c_star(i) = -b(i) / (2.0 * a(i));
+    const double J_i = f0(i) + b(i) * c_star(i) + a(i) * c_star(i) * c_star(i);
+    EXPECT_NEAR(test.estimate()(i), c_star(i), 1e-9 * (1.0 + std::abs(c_star(i)))) << i;
     EXPECT_NEAR(test.evidence()(i), J0 - J_i, 1e-9 * J0) << i;
   }
+
+  // Within a travel that excludes c* from above (input 0), from below (input 1) or not at all
+  // (input 2): c is the nearest end, and the evidence is J_0 − J_i there (less than before).
+  DeadInputTest bounded(m, l, p, window);
+  VectorXd lo(m), hi(m);
+  lo << c_star(0) - 3.0, c_star(1) + 0.5, c_star(2) - 1.0;
+  hi << c_star(0) - 0.5, c_star(1) + 3.0, c_star(2) + 1.0;
+  bounded.set_travel(lo, hi);
+  for (int t = 0; t < samples; ++t)
+    bounded.add(predictor, windows[static_cast<size_t>(t)], innovations[static_cast<size_t>(t)]);
+  for (int i = 0; i < m; ++i) {
+    const double c = std::clamp(c_star(i), lo(i), hi(i));
+    EXPECT_NEAR(bounded.estimate()(i), c, 1e-9 * (1.0 + std::abs(c))) << i;
+    EXPECT_NEAR(bounded.evidence()(i), J0 - (f0(i) + b(i) * c + a(i) * c * c), 1e-9 * J0) << i;
+  }
+  EXPECT_LT(bounded.evidence()(0), test.evidence()(0));
+  EXPECT_LT(bounded.evidence()(1), test.evidence()(1));
+  EXPECT_EQ(bounded.evidence()(2), test.evidence()(2));
+  EXPECT_THROW(bounded.set_travel(hi, lo), std::invalid_argument);
+  EXPECT_THROW(bounded.set_travel(lo.head(2), hi.head(2)), std::invalid_argument);
 
   test.clear();
   EXPECT_FALSE(test.full());

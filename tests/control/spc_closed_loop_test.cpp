@@ -475,6 +475,44 @@ TEST(SpcDeadInput, DeclaresAStuckInputAndHoldsItWhereItSits) {
   EXPECT_LT(late, 0.3);
 }
 
+// The data may put a dead input beyond its stops (a model that under-rates it, or one that
+// blames it for the rest of the mismatch): c is sought within the input's travel, so it is held
+// at the stop. Here the plant's input sits 0.8 from trim while the SPC's limits say 0.5.
+TEST(SpcDeadInput, TheHeldValueStaysWithinTheInputsTravel) {
+  const SpcParams params = dead_input_params();
+  Loop loop(loop_plant(0.02), params);
+  const VectorXd rate = VectorXd::Constant(kInputs, 0.2);
+  loop.spc.set_input_limits(loop.u0.array() - 0.5, loop.u0.array() + 0.5, -rate, rate);
+  constexpr int kStuckAt = 300, kResetAt = 340, kStuck = 1;
+  const int p = params.past_horizon;
+  MatrixXd u_flown(kInputs, 600), y_flown(kOutputs, 600);
+  int declared_at = -1;
+  for (int k = 0; k < 600; ++k) {
+    if (k == kStuckAt) loop.spc.set_learning(false);
+    if (k == kResetAt) {
+      loop.spc.reset(u_flown.middleCols(k - p, p), y_flown.middleCols(k - p, p));
+      loop.spc.set_learning(true);
+    }
+    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
+    const VectorXd y = loop.measure();
+    VectorXd u = loop.spc.step(y, loop.y0 + reference(0.5 * sign, -0.4 * sign));
+    if (loop.spc.report().input_declared_dead >= 0) {
+      ASSERT_EQ(declared_at, -1) << "a second declaration at " << k;
+      ASSERT_EQ(loop.spc.report().input_declared_dead, kStuck) << k;
+      declared_at = k;
+    }
+    if (declared_at >= 0) {
+      ASSERT_EQ(u(kStuck), loop.u0(kStuck) + 0.5) << k;
+    }
+    u_flown.col(k) = u;
+    y_flown.col(k) = y;
+    if (k >= kStuckAt) u(kStuck) = loop.u0(kStuck) + 0.8;
+    loop.apply(u);
+  }
+  ASSERT_GE(declared_at, kResetAt);
+  EXPECT_LE(declared_at - kResetAt, 2 * params.dead_input_window);
+}
+
 // Two inputs stick (dead_input_max 2): both are declared and held, one after the other, and the
 // plan stays the predictor's forecast with two inputs held, when the QP solves (one live input
 // left) and when it does not (a NaN reference: the held-input fallback). observe() does not

@@ -25,6 +25,8 @@ class DeadInputTest {
   void add(const SpcPredictor& predictor, const Eigen::Ref<const Eigen::VectorXd>& past_window,
            const Eigen::Ref<const Eigen::VectorXd>& innovation);
   void clear();
+  // Where each input can sit (scaled, as the regressor): c is sought within [lo, hi]. ±∞ until set.
+  void set_travel(const Eigen::Ref<const Eigen::VectorXd>& lo, const Eigen::Ref<const Eigen::VectorXd>& hi);
 
   bool full() const { return samples_ >= window_; }
   const Eigen::VectorXd& evidence() const { return evidence_; }  // ΔJ_i over the window
@@ -36,7 +38,7 @@ class DeadInputTest {
   int next_ = 0, samples_ = 0;
   // per sample, columns: ‖ẽ‖², then per input ‖ẽ + ã‖², b̃ᵀ(ẽ + ã), ‖b̃‖²
   Eigen::MatrixXd terms_;
-  Eigen::VectorXd e_, f_, b_, sums_, evidence_, estimate_;
+  Eigen::VectorXd e_, f_, b_, sums_, evidence_, estimate_, travel_lo_, travel_hi_;
 };
 
 }  // namespace b747::control
