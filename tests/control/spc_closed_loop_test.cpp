@@ -302,6 +302,12 @@ TEST(SpcClosedLoop, RelaxesInputBoundsThatTheRateCannotReachAfterTheyShrink) {
   EXPECT_THROW(loop.spc.set_input_limits(u_max, u_min, -rate, rate), std::invalid_argument);
 }
 
+// The square-wave references that keep the loop excited: ±(0.5, −0.4) from trim, 60 samples each.
+VectorXd square_wave(const Loop& loop, int k) {
+  const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
+  return loop.y0 + reference(0.5 * sign, -0.4 * sign);
+}
+
 struct Recovery {
   int last_bad_before = -1;  // last badly tracked sample before the change (−1: none)
   int samples_after = -1;    // last badly tracked sample after the change, minus change_at
@@ -318,8 +324,7 @@ Recovery track_through_change(Loop& loop, int samples, int change_at, double thr
   loop.spc.set_input_limits(loop.u0.array() - 2.0, loop.u0.array() + 2.0, -rate, rate);
   for (int k = 0; k < samples; ++k) {
     if (k == change_at) change(loop.plant);
-    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
-    const VectorXd r = loop.y0 + reference(0.5 * sign, -0.4 * sign);
+    const VectorXd r = square_wave(loop, k);
     const VectorXd y = loop.measure();
     squared.push_back((y - r).head(2).squaredNorm());
     loop.apply(loop.spc.step(y, r));
@@ -399,6 +404,18 @@ void expect_plan_is_the_forecast(const Loop& loop, const MatrixXd& u, const Matr
   }
 }
 
+// As the app flies a fault: learning stops when it is suspected (stuck_at), and the
+// reconfiguration (reset_at) resets the SPC from the flown past and learns again.
+void follow_fault_schedule(Loop& loop, int k, int stuck_at, int reset_at, const MatrixXd& u_flown,
+                           const MatrixXd& y_flown) {
+  const int p = loop.spc.params().past_horizon;
+  if (k == stuck_at) loop.spc.set_learning(false);
+  if (k == reset_at) {
+    loop.spc.reset(u_flown.middleCols(k - p, p), y_flown.middleCols(k - p, p));
+    loop.spc.set_learning(true);
+  }
+}
+
 TEST(SpcDeadInput, HealthyInputsAreNeverDeclaredDead) {
   Loop loop(loop_plant(0.02), dead_input_params());
   const VectorXd rate = VectorXd::Constant(kInputs, 0.2);
@@ -408,9 +425,8 @@ TEST(SpcDeadInput, HealthyInputsAreNeverDeclaredDead) {
   double max_evidence = 0.0;
   for (int k = 0; k < 3000 + p; ++k) {
     if (k == p) loop.spc.reset(u_flown, y_flown);  // arms the test
-    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
     const VectorXd y = loop.measure();
-    const VectorXd u = loop.spc.step(y, loop.y0 + reference(0.5 * sign, -0.4 * sign));
+    const VectorXd u = loop.spc.step(y, square_wave(loop, k));
     if (k < p) {
       u_flown.col(k) = u;
       y_flown.col(k) = y;
@@ -430,20 +446,14 @@ TEST(SpcDeadInput, DeclaresAStuckInputAndHoldsItWhereItSits) {
   const VectorXd rate = VectorXd::Constant(kInputs, 0.2);
   loop.spc.set_input_limits(loop.u0.array() - 2.0, loop.u0.array() + 2.0, -rate, rate);
   constexpr int kStuckAt = 300, kResetAt = 340, kStuck = 1;
-  const int p = params.past_horizon;
   const double stuck_value = loop.u0(kStuck) + 0.8;
   int declared_at = -1;
   double held = 0.0;
   MatrixXd u_flown(kInputs, 1200), y_flown(kOutputs, 1200);
   std::vector<double> error;
   for (int k = 0; k < 1200; ++k) {
-    if (k == kStuckAt) loop.spc.set_learning(false);
-    if (k == kResetAt) {
-      loop.spc.reset(u_flown.middleCols(k - p, p), y_flown.middleCols(k - p, p));
-      loop.spc.set_learning(true);
-    }
-    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
-    const VectorXd r = loop.y0 + reference(0.5 * sign, -0.4 * sign);
+    follow_fault_schedule(loop, k, kStuckAt, kResetAt, u_flown, y_flown);
+    const VectorXd r = square_wave(loop, k);
     const VectorXd y = loop.measure();
     error.push_back((y - r).head(2).norm());
     VectorXd u = loop.spc.step(y, r);
@@ -484,18 +494,12 @@ TEST(SpcDeadInput, TheHeldValueStaysWithinTheInputsTravel) {
   const VectorXd rate = VectorXd::Constant(kInputs, 0.2);
   loop.spc.set_input_limits(loop.u0.array() - 0.5, loop.u0.array() + 0.5, -rate, rate);
   constexpr int kStuckAt = 300, kResetAt = 340, kStuck = 1;
-  const int p = params.past_horizon;
   MatrixXd u_flown(kInputs, 600), y_flown(kOutputs, 600);
   int declared_at = -1;
   for (int k = 0; k < 600; ++k) {
-    if (k == kStuckAt) loop.spc.set_learning(false);
-    if (k == kResetAt) {
-      loop.spc.reset(u_flown.middleCols(k - p, p), y_flown.middleCols(k - p, p));
-      loop.spc.set_learning(true);
-    }
-    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
+    follow_fault_schedule(loop, k, kStuckAt, kResetAt, u_flown, y_flown);
     const VectorXd y = loop.measure();
-    VectorXd u = loop.spc.step(y, loop.y0 + reference(0.5 * sign, -0.4 * sign));
+    VectorXd u = loop.spc.step(y, square_wave(loop, k));
     if (loop.spc.report().input_declared_dead >= 0) {
       ASSERT_EQ(declared_at, -1) << "a second declaration at " << k;
       ASSERT_EQ(loop.spc.report().input_declared_dead, kStuck) << k;
@@ -536,14 +540,9 @@ TEST(SpcDeadInput, TwoStuckInputsAreBothHeldAndThePlanStaysTheForecast) {
   };
   int checked = 0;
   for (int k = 0; k < kSteps; ++k) {
-    if (k == kStuckAt) loop.spc.set_learning(false);
-    if (k == kResetAt) {
-      loop.spc.reset(u_flown.middleCols(k - p, p), y_flown.middleCols(k - p, p));
-      loop.spc.set_learning(true);
-    }
-    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
+    follow_fault_schedule(loop, k, kStuckAt, kResetAt, u_flown, y_flown);
     const VectorXd y = loop.measure();
-    VectorXd u = loop.spc.step(y, loop.y0 + reference(0.5 * sign, -0.4 * sign));
+    VectorXd u = loop.spc.step(y, square_wave(loop, k));
     record(k, u, y);
     if (loop.spc.health().dead.sum() == 2 && k % 5 == 0) {
       ASSERT_EQ(loop.spc.report().status, SpcStatus::solved) << k;
@@ -582,9 +581,8 @@ TEST(SpcDeadInput, NoDeclarationWhenNoneIsAllowed) {
   double max_evidence = 0.0;
   for (int k = 0; k < 600; ++k) {
     if (k == 340) loop.spc.reset(u_flown.middleCols(k - p, p), y_flown.middleCols(k - p, p));
-    const double sign = (k / 60) % 2 == 0 ? 1.0 : -1.0;
     const VectorXd y = loop.measure();
-    VectorXd u = loop.spc.step(y, loop.y0 + reference(0.5 * sign, -0.4 * sign));
+    VectorXd u = loop.spc.step(y, square_wave(loop, k));
     u_flown.col(k) = u;
     y_flown.col(k) = y;
     max_evidence = std::max(max_evidence, loop.spc.health().dead_evidence.maxCoeff());
