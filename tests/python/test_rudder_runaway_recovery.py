@@ -2,9 +2,9 @@
 unanticipated no later than the paper's T = 23.2 s, the dead rudder isolated by the SPC's
 dead-input test and held (not banged between its stops), back on its roll reference within 40 s
 of the fault, the heading change within 5 deg by T = 200 s and the descent flown. Seed 8 of the eight
-reported in docs/results.md; and seed 6, the weakest in roll (10.8 deg RMS off its reference over
-58-100 s, a 27 deg bank: its ailerons saturate against the yaw), which climbed away before the
-altitude law's rate was low-passed and now flies the heading change and the descent."""
+reported in docs/results.md; and seed 6, which climbed away before the altitude law's rate was
+low-passed and was the weakest in roll on the unanticipated model identified at 0.03 EPR (10.8 deg
+RMS off its reference over 58-100 s; 1.8 deg now), and flies the heading change and the descent."""
 import sys
 import pathlib
 
