@@ -66,7 +66,8 @@ void DeadInputTest::add(const SpcPredictor& predictor, const Eigen::Ref<const Ei
     // moves removed, c is free
     const double free = bb > 0.0 ? fb / bb : 0.0;
     estimate_(i) = std::clamp(free, travel_lo_(i), travel_hi_(i));
-    // the least-squares c within the input's travel; J_i(c) = ff − 2c·fb + c²·bb
+    // the least-squares c within the input's travel; J_i(c) = ff − 2c·fb + c²·bb, by its closed
+    // form where the travel does not bind (fewer roundings, and the unbounded test unchanged)
     const double j_i = estimate_(i) == free ? (bb > 0.0 ? ff - fb * fb / bb : ff)
                                             : ff - 2.0 * estimate_(i) * fb + estimate_(i) * estimate_(i) * bb;
     evidence_(i) = sums(0) - j_i;

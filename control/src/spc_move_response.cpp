@@ -118,7 +118,6 @@ void SpcMoveResponse::set_bounded_outputs(const Eigen::Ref<const Eigen::VectorXi
   if ((outputs.array() < 0).any() || (outputs.array() >= l_).any())
     throw std::invalid_argument("SpcMoveResponse::set_bounded_outputs: outputs in [0, l)");
   const int k = static_cast<int>(outputs.size());
-  num_bounded_ = k;
   bounded_rows_.resize(np_ * k);
   for (int d = 0; d < np_; ++d)
     for (int o = 0; o < k; ++o) bounded_rows_(d * k + o) = d * l_ + outputs(o);
@@ -141,7 +140,7 @@ void SpcMoveResponse::gather_bounded_rows() {
 }
 
 void SpcMoveResponse::write_band(Eigen::Ref<Eigen::MatrixXd> out) const {
-  const int k = num_bounded_;
+  const int k = static_cast<int>(bounded_rows_.size()) / np_;
   if (out.rows() != np_ * k || out.cols() != nc_ * m_live_)
     throw std::invalid_argument("SpcMoveResponse::write_band: out is (N_p·k) × (N_c·m_live)");
   for (int j = 0; j < nc_; ++j) {

@@ -6,9 +6,9 @@
 //   e_t(H_i, c) = e_t + a_t − b_t c,   a_t = Σ_s Ξ₀[u_i, s] u_i(t−s),   b_t = Σ_s Ξ₀[u_i, s],
 // with e_t the a-priori innovation of H_0 (all inputs act). Over the last W samples, whitened by
 // the predictor's innovation covariance, J_0 = Σ‖ẽ_t‖² and J_i = min_c Σ‖ẽ_t + ã_t − b̃_t c‖²
-// (least squares in c, within the input's travel). The evidence for input i being dead is ΔJ_i = J_0 − J_i: a χ²(1)-sized
-// number when input i acts or holds still, large when its commands move and the response does
-// not follow. Allocation-free after construction.
+// (least squares in c, within the input's travel). The evidence for input i being dead is
+// ΔJ_i = J_0 − J_i: a χ²(1)-sized number when input i acts or holds still, large when its
+// commands move and the response does not follow. Allocation-free after construction.
 #pragma once
 
 #include <Eigen/Core>

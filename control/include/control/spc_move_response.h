@@ -71,7 +71,6 @@ class SpcMoveResponse {
   // √Q-weighted rows of the weighted outputs, (N_p·l_w) × m, and the same transposed with the
   // rows padded for the tiled product (padded(m) × N_p·l_w); live columns first.
   Eigen::MatrixXd markov_w_, step_w_, markov_wt_, step_wt_;
-  int num_bounded_ = 0;  // k, the bounded outputs
   Eigen::VectorXi bounded_rows_;
   Eigen::MatrixXd markov_b_, step_b_;  // h and S at the bounded outputs' rows, (N_p·k) × m, live first
   Eigen::MatrixXd acc_;           // m × m running sum
