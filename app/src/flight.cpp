@@ -65,6 +65,7 @@ struct Flight::Parts {
   TickLoop loop;
   aircraft::State x;                   // scratch for state changes (faults)
   aircraft::FlightState flight;
+  aircraft::Gust gust;
   aircraft::Outputs measured;
   Setpoints setpoints;
 };
@@ -84,7 +85,8 @@ Flight::~Flight() = default;
 void Flight::add_stages() {
   Parts& p = *parts_;
   p.loop.add_stage("sensors", 1, [this, &p](const Tick& tick) {
-    p.flight = aircraft::observe(model_, data_, tick.x, p.plant.gust.at(tick.t_s));  // g_k
+    p.gust = p.plant.gust.at(tick.t_s);  // g_k
+    p.flight = aircraft::observe(model_, data_, tick.x, p.gust);
     if (p.plant.last_status() == aircraft::Status::out_of_envelope)
       throw EnvelopeExceeded(envelope_message(tick.t_s, p.flight, "state left the model's envelope"));
     if (p.flight.h_m < 0.0) throw EnvelopeExceeded(envelope_message(tick.t_s, p.flight, "ground impact"));
@@ -115,7 +117,7 @@ void Flight::add_stages() {
                          p.gust_sample(tick.x, p.flight.V_tas_mps, p.flight.h_m));
   });
   p.loop.add_stage("recorder", 1, [this, &p](const Tick& tick) {
-    if (recorder_) recorder_({tick, p.flight, p.measured, p.plant.commands, p.setpoints});
+    if (recorder_) recorder_({tick, p.flight, p.measured, p.plant.commands, p.setpoints, p.gust});
   });
 }
 

@@ -1,5 +1,6 @@
 #include "plant_channels.h"
 
+#include <array>
 #include <numbers>
 #include <string>
 
@@ -42,9 +43,17 @@ PlantChannels::PlantChannels(LogGroup& g) : group_(g) {
   }
   for (std::size_t e = 0; e < aircraft::kNumEngines; ++e)
     thrust_N_[e] = g.add("engines/thrust_" + std::to_string(e + 1) + "_N", "N", "engine thrust");
+  constexpr std::array<const char*, 3> axis = {"u", "v", "w"}, rate = {"p", "q", "r"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    wind_mps_[i] = g.add(std::string("wind/") + axis[i] + "_body_mps", "m/s",
+                         "air-mass velocity (steady wind plus turbulence), body axes");
+    wind_degps_[i] = g.add(std::string("wind/") + rate[i] + "_body_degps", "deg/s",
+                           "turbulent angular rate of the air mass (Dryden rotary gust), body axes");
+  }
 }
 
-void PlantChannels::record(double t_s, const aircraft::FlightState& s, const aircraft::Commands& u) {
+void PlantChannels::record(double t_s, const aircraft::FlightState& s, const aircraft::Commands& u,
+                           const aircraft::Gust& gust) {
   group_.begin_sample(t_s);
   group_.set(h_m_, s.h_m);
   group_.set(V_tas_mps_, s.V_tas_mps);
@@ -65,6 +74,10 @@ void PlantChannels::record(double t_s, const aircraft::FlightState& s, const air
     group_.set(commands_[c], control_to_log(c, u[c]));
   }
   for (std::size_t e = 0; e < aircraft::kNumEngines; ++e) group_.set(thrust_N_[e], s.thrust_N[e]);
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    group_.set(wind_mps_[static_cast<std::size_t>(i)], gust.velocity_b_mps(i));
+    group_.set(wind_degps_[static_cast<std::size_t>(i)], gust.rates_b_radps(i) * kDeg);
+  }
 }
 
 }  // namespace b747::app

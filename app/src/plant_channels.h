@@ -9,7 +9,8 @@ namespace b747::app {
 class PlantChannels {
  public:
   explicit PlantChannels(LogGroup& group);
-  void record(double t_s, const aircraft::FlightState& s, const aircraft::Commands& commands);
+  void record(double t_s, const aircraft::FlightState& s, const aircraft::Commands& commands,
+              const aircraft::Gust& gust);
 
  private:
   LogGroup& group_;
@@ -17,6 +18,7 @@ class PlantChannels {
   Channel p_degps_, q_degps_, r_degps_, x_north_m_, y_east_m_, mach_, qbar_Pa_;
   aircraft::PerControl<Channel> surfaces_, commands_;
   std::array<Channel, aircraft::kNumEngines> thrust_N_;
+  std::array<Channel, 3> wind_mps_, wind_degps_;
 };
 
 }  // namespace b747::app

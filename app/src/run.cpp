@@ -83,7 +83,7 @@ RunSummary fly(const Scenario& scenario, const RunOptions& options) {
       options.use_cache ? IdentificationCache::from_environment() : IdentificationCache({});
   std::unique_ptr<FaultMonitor> monitor;
   flight.set_recorder([&](const TickRecord& r) {
-    plant_log.record(r.tick.t_s, r.flight, r.commands);
+    plant_log.record(r.tick.t_s, r.flight, r.commands, r.gust);
     if (live.enabled() && r.tick.k % live_every == 0) live.send(r.tick.t_s, r.flight, r.tick.x);
   });
   flight.set_fault_listener([&](double t_s, const aircraft::FaultSpec& f) { log.event(t_s, "fault", to_yaml(f)); });

@@ -102,6 +102,8 @@ class CommandLine(TempDirTest):
             self.assertEqual(len(t), 500)
             self.assertAlmostEqual(t[-1], 4.99, places=12)
             self.assertEqual(f["/plant/h_m"].attrs["units"], "m")
+            self.assertEqual(f["/plant/wind/v_body_mps"].attrs["units"], "m/s")
+            self.assertEqual(len(f["/plant/wind/v_body_mps"]), 500)
 
     def test_same_seed_same_log_bytes(self):
         logs = [self.dir / "a.h5", self.dir / "b.h5"]

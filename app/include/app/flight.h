@@ -56,6 +56,7 @@ struct TickRecord {
   const aircraft::Outputs& measured;
   const aircraft::Commands& commands;
   const Setpoints& references;
+  const aircraft::Gust& gust;            // g_k: steady wind plus turbulence, as the sensors saw it
 };
 
 class Flight {
