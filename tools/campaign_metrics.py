@@ -160,7 +160,9 @@ def plant_metrics(f, onset_s, end_time_s):
 
 
 def tracking_metrics(f, scenario, end_time_s):
-    """rms/max error of each referenced signal in each flight phase: <signal>_rms_err_p<k>."""
+    """rms/max error of each referenced signal in each flight phase (<signal>_rms_err_p<k>,
+    <signal>_max_err_p<k>), and the signed error the phase ends with (<signal>_end_err_p<k>:
+    what is left of a manoeuvre when the next one is commanded)."""
     out = {}
     pairs = reference_pairs(f)
     if not pairs:
@@ -178,6 +180,17 @@ def tracking_metrics(f, scenario, end_time_s):
             e = err[inside]
             out[f"{name}_rms_err_p{k}"] = rms(e)
             out[f"{name}_max_err_p{k}"] = float(np.max(np.abs(e))) if len(e) else math.nan
+            out[f"{name}_end_err_p{k}"] = float(e[-1]) if len(e) else math.nan
+    return out
+
+
+def altitude_minima(f, scenario, end_time_s):
+    """The lowest altitude in each flight phase, h_min_m_p<k> (a descent's undershoot)."""
+    t, h = f["plant/time_s"][:], f["plant/h_m"][:]
+    out = {}
+    for k, (a, b) in enumerate(phase_bounds(scenario, end_time_s), start=1):
+        inside = h[(t >= a) & (t < b)]
+        out[f"h_min_m_p{k}"] = float(inside.min()) if len(inside) else math.nan
     return out
 
 
@@ -241,6 +254,7 @@ def run_metrics(log_path, record):
         if not has_fault:
             row["wings_level_recovery_s"] = math.nan  # nothing to recover from
         row.update(tracking_metrics(f, scenario, end_time_s))
+        row.update(altitude_minima(f, scenario, end_time_s))
         row["has_fdi"] = "fdi/mode" in f
         if row["has_fdi"]:
             row.update(fdi_metrics(f, onset_s, has_fault))

@@ -105,6 +105,13 @@ class Metrics(unittest.TestCase):
         self.assertAlmostEqual(m["h_m_max_err_p1"], 50.0, places=9)
         self.assertEqual(m["h_m_rms_err_p2"], 0.0)
         self.assertNotIn("nothing_x_rms_err_p1", m)
+        # what each phase ends with: the heading 2 and 3 deg off, the dip long recovered
+        self.assertAlmostEqual(m["psi_deg_end_err_p1"], 2.0)
+        self.assertAlmostEqual(m["psi_deg_end_err_p2"], 3.0)
+        self.assertEqual(m["h_m_end_err_p1"], 0.0)
+        # the lowest altitude per phase: the dip's bottom at 30 s, then level
+        self.assertAlmostEqual(m["h_min_m_p1"], 950.0, places=9)
+        self.assertEqual(m["h_min_m_p2"], 1000.0)
         # classifier: a false alarm at 5 s, first non-nominal 1.5 s after the fault, settled after 3 s
         self.assertTrue(m["has_fdi"])
         self.assertTrue(m["fdi_false_alarm"])
