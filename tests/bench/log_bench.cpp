@@ -1,5 +1,6 @@
-// Cost of logging one 100 Hz tick with the app's channel count: 72 plant signals + time at
-// 100 Hz (12 states, 30 surface positions, 30 commands) and 20 control signals at 10 Hz. One
+// Cost of logging one 100 Hz tick: 72 plant signals + time at 100 Hz (12 states, 30 surface
+// positions, 30 commands; the app logs 12 more: Mach, q̄, four thrusts and the six wind
+// channels) and 20 control signals at 10 Hz. One
 // benchmark iteration is a whole run (create, N ticks, close), so every block flush, the
 // compression and the final close are in the figure; ns_per_tick is that total over N ticks.
 // Arguments: the deflate level, and how many plant channels vary: all 72 (worst case: every
