@@ -1,11 +1,12 @@
-// Cost of logging one 100 Hz tick: 72 plant signals + time at 100 Hz (12 states, 30 surface
-// positions, 30 commands; the app logs 12 more: Mach, q̄, four thrusts and the six wind
-// channels) and 20 control signals at 10 Hz. One
-// benchmark iteration is a whole run (create, N ticks, close), so every block flush, the
-// compression and the final close are in the figure; ns_per_tick is that total over N ticks.
-// Arguments: the deflate level, and how many plant channels vary: all 72 (worst case: every
-// value has full-entropy low mantissa bytes) or only the 12 states (surfaces and commands held
-// constant, as unused controls are).
+// Cost of logging one 100 Hz tick: plant signals + time at 100 Hz and 20 control signals at
+// 10 Hz. One benchmark iteration is a whole run (create, N ticks, close), so every block flush,
+// the compression and the final close are in the figure; ns_per_tick is that total over N ticks.
+// Arguments: the deflate level, how many plant channels vary, and how many there are. 72 (12
+// states, 30 surface positions, 30 commands) with all varying (worst case: every value has
+// full-entropy low mantissa bytes) or only the 12 states (surfaces and commands held constant,
+// as unused controls are); and 84 with 52 varying, as a flight logs them: the 12 states, Mach,
+// q̄, four thrusts, six wind channels and the 14 surfaces a nominal SPC flight moves with their
+// commands.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -20,7 +21,7 @@
 namespace b747::app {
 namespace {
 
-constexpr std::size_t kPlantChannels = 72;
+constexpr std::size_t kMaxPlantChannels = 84;
 constexpr std::size_t kControlChannels = 20;
 constexpr std::size_t kTicks = 100'000;  // 1000 s of flight at 100 Hz
 // Longer than one chunk, so deflate cannot shortcut a period of the benchmark data.
@@ -30,7 +31,7 @@ constexpr std::size_t kTableTicks = 8192;
 std::vector<double> signal_table() {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  constexpr std::size_t channels = kPlantChannels + kControlChannels;
+  constexpr std::size_t channels = kMaxPlantChannels + kControlChannels;
   std::vector<double> table(kTableTicks * channels);
   for (std::size_t c = 0; c < channels; ++c) {
     const double offset = 100.0 * unit(rng);
@@ -51,14 +52,15 @@ void BM_LogRun(benchmark::State& state) {
   const LogOptions options{.block_samples = 4096,
                            .deflate_level = static_cast<int>(state.range(0))};
   const auto varying = static_cast<std::size_t>(state.range(1));
-  constexpr std::size_t channels = kPlantChannels + kControlChannels;
+  const auto plant_count = static_cast<std::size_t>(state.range(2));
+  constexpr std::size_t channels = kMaxPlantChannels + kControlChannels;
   for (auto _ : state) {
     RunLog log(path, options);
     LogGroup& plant = log.group("/plant", 100.0);
     LogGroup& control = log.group("/control", 10.0);
     std::vector<Channel> plant_channels;
     std::vector<Channel> control_channels;
-    for (std::size_t c = 0; c < kPlantChannels; ++c) {
+    for (std::size_t c = 0; c < plant_count; ++c) {
       plant_channels.push_back(plant.add("signal_" + std::to_string(c), "1"));
     }
     for (std::size_t c = 0; c < kControlChannels; ++c) {
@@ -69,13 +71,13 @@ void BM_LogRun(benchmark::State& state) {
       const double* held = &table[0];
       const double t = 0.01 * static_cast<double>(k);
       plant.begin_sample(t);
-      for (std::size_t c = 0; c < kPlantChannels; ++c) {
+      for (std::size_t c = 0; c < plant_count; ++c) {
         plant.set(plant_channels[c], c < varying ? row[c] : held[c]);
       }
       if (k % 10 == 0) {
         control.begin_sample(t);
         for (std::size_t c = 0; c < kControlChannels; ++c) {
-          control.set(control_channels[c], row[kPlantChannels + c]);
+          control.set(control_channels[c], row[kMaxPlantChannels + c]);
         }
       }
     }
@@ -88,8 +90,10 @@ void BM_LogRun(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_LogRun)
-    ->ArgNames({"deflate", "varying"})
-    ->ArgsProduct({{0, 1, 4}, {72, 12}})
+    ->ArgNames({"deflate", "varying", "plant"})
+    ->ArgsProduct({{0, 1, 4}, {72, 12}, {72}})
+    ->Args({0, 52, 84})
+    ->Args({1, 52, 84})
     ->Iterations(1)
     ->Repetitions(3)
     ->Unit(benchmark::kMillisecond);
