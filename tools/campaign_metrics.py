@@ -159,17 +159,17 @@ def plant_metrics(f, onset_s, end_time_s):
     return out
 
 
-def tracking_metrics(f, scenario, end_time_s):
+def tracking_metrics(f, phases, completed):
     """rms/max error of each referenced signal in each flight phase (<signal>_rms_err_p<k>,
     <signal>_max_err_p<k>), and the signed error the phase ends with (<signal>_end_err_p<k>:
-    what is left of a manoeuvre when the next one is commanded)."""
+    what is left of a manoeuvre when the next one is commanded; NaN for a phase the run did
+    not fly to its end)."""
     out = {}
     pairs = reference_pairs(f)
     if not pairs:
         return out
     t_ctl = f["control/time_s"][:]
     t_plant = f["plant/time_s"][:]
-    phases = phase_bounds(scenario, end_time_s)
     for name, ref_ds, plant_ds in pairs:
         actual = np.interp(t_ctl, t_plant, plant_ds[:])
         err = actual - ref_ds[:]
@@ -180,17 +180,20 @@ def tracking_metrics(f, scenario, end_time_s):
             e = err[inside]
             out[f"{name}_rms_err_p{k}"] = rms(e)
             out[f"{name}_max_err_p{k}"] = float(np.max(np.abs(e))) if len(e) else math.nan
-            out[f"{name}_end_err_p{k}"] = float(e[-1]) if len(e) else math.nan
+            # every phase but the last ends at a reference event the run reached
+            ended = len(e) > 0 and (k < len(phases) or completed)
+            out[f"{name}_end_err_p{k}"] = float(e[-1]) if ended else math.nan
     return out
 
 
-def altitude_minima(f, scenario, end_time_s):
-    """The lowest altitude in each flight phase, h_min_m_p<k> (a descent's undershoot)."""
+def altitude_minima(f, phases):
+    """The lowest altitude in each flight phase, h_m_min_p<k> (a descent's undershoot is the
+    target minus it), over what the run flew of the phase."""
     t, h = f["plant/time_s"][:], f["plant/h_m"][:]
     out = {}
-    for k, (a, b) in enumerate(phase_bounds(scenario, end_time_s), start=1):
+    for k, (a, b) in enumerate(phases, start=1):
         inside = h[(t >= a) & (t < b)]
-        out[f"h_min_m_p{k}"] = float(inside.min()) if len(inside) else math.nan
+        out[f"h_m_min_p{k}"] = float(inside.min()) if len(inside) else math.nan
     return out
 
 
@@ -253,8 +256,9 @@ def run_metrics(log_path, record):
         row.update(plant_metrics(f, onset_s, end_time_s))
         if not has_fault:
             row["wings_level_recovery_s"] = math.nan  # nothing to recover from
-        row.update(tracking_metrics(f, scenario, end_time_s))
-        row.update(altitude_minima(f, scenario, end_time_s))
+        phases = phase_bounds(scenario, end_time_s)
+        row.update(tracking_metrics(f, phases, row["outcome"] == "completed"))
+        row.update(altitude_minima(f, phases))
         row["has_fdi"] = "fdi/mode" in f
         if row["has_fdi"]:
             row.update(fdi_metrics(f, onset_s, has_fault))

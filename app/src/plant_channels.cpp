@@ -74,9 +74,9 @@ void PlantChannels::record(double t_s, const aircraft::FlightState& s, const air
     group_.set(commands_[c], control_to_log(c, u[c]));
   }
   for (std::size_t e = 0; e < aircraft::kNumEngines; ++e) group_.set(thrust_N_[e], s.thrust_N[e]);
-  for (Eigen::Index i = 0; i < 3; ++i) {
-    group_.set(wind_mps_[static_cast<std::size_t>(i)], gust.velocity_b_mps(i));
-    group_.set(wind_degps_[static_cast<std::size_t>(i)], gust.rates_b_radps(i) * kDeg);
+  for (int i = 0; i < 3; ++i) {
+    group_.set(wind_mps_[i], gust.velocity_b_mps(i));
+    group_.set(wind_degps_[i], gust.rates_b_radps(i) * kDeg);
   }
 }
 

@@ -110,8 +110,31 @@ class Metrics(unittest.TestCase):
         self.assertAlmostEqual(m["psi_deg_end_err_p2"], 3.0)
         self.assertEqual(m["h_m_end_err_p1"], 0.0)
         # the lowest altitude per phase: the dip's bottom at 30 s, then level
-        self.assertAlmostEqual(m["h_min_m_p1"], 950.0, places=9)
-        self.assertEqual(m["h_min_m_p2"], 1000.0)
+        self.assertAlmostEqual(m["h_m_min_p1"], 950.0, places=9)
+        self.assertEqual(m["h_m_min_p2"], 1000.0)
+
+    def test_end_error_is_the_phase_s_last_sample(self):
+        write_log(self.log)
+        with h5py.File(self.log, "r+") as f:
+            t = f["plant/time_s"][:]
+            psi = f["plant/psi_deg"][:]
+            psi[t < 50] = 2.0 - 0.08 * t[t < 50]  # the error runs from +2 through 0 to -1.992
+            f["plant/psi_deg"][:] = psi
+        m = campaign_metrics.run_metrics(self.log, {"exit_code": 0, "wall_time_s": 0.5, "host": "h"})
+        self.assertAlmostEqual(m["psi_deg_end_err_p1"], 2.0 - 0.08 * 49.9, places=9)
+        self.assertAlmostEqual(m["psi_deg_max_err_p1"], 2.0)
+
+    def test_a_run_that_ends_early_has_no_end_error_for_its_last_phase(self):
+        write_log(self.log, status="diverged", message="state left the model's envelope before t = 45 s")
+        with h5py.File(self.log, "r+") as f:
+            f.attrs["end_time_s"] = 45.0
+        m = campaign_metrics.run_metrics(self.log, {"exit_code": 3, "wall_time_s": 0.5, "host": "h"})
+        self.assertEqual(m["outcome"], "envelope_exceeded")
+        self.assertTrue(math.isnan(m["psi_deg_end_err_p1"]))  # it never reached the event at 50 s
+        self.assertAlmostEqual(m["psi_deg_rms_err_p1"], 2.0)
+        self.assertNotIn("psi_deg_end_err_p2", m)
+        self.assertAlmostEqual(m["h_m_min_p1"], 950.0, places=9)
+        self.assertNotIn("h_m_min_p2", m)
         # classifier: a false alarm at 5 s, first non-nominal 1.5 s after the fault, settled after 3 s
         self.assertTrue(m["has_fdi"])
         self.assertTrue(m["fdi_false_alarm"])
