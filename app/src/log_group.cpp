@@ -71,7 +71,6 @@ Channel LogGroup::add(std::string_view name, std::string_view units,
   series.emplace_back(datasets_->group.get(), path_ + "/" + std::string(name), name,
                       h5::Element::float64, &kMissingValue, block_, file_.options.deflate_level);
   write_descriptions(series.back(), units, description, series.front().path());
-  values_.resize(series.size() * stride_, kMissingValue);
   return Channel{id_, static_cast<std::uint32_t>(series.size() - 1)};
 }
 
@@ -82,8 +81,15 @@ IntChannel LogGroup::add_int(std::string_view name, std::string_view units,
   series.emplace_back(datasets_->group.get(), path_ + "/" + std::string(name), name,
                       h5::Element::int32, &kMissingInt, block_, file_.options.deflate_level);
   write_descriptions(series.back(), units, description, datasets_->values.front().path());
-  int_values_.resize(series.size() * stride_, kMissingInt);
   return IntChannel{id_, static_cast<std::uint32_t>(series.size() - 1)};
+}
+
+// Once, at the first sample, when every channel is declared: growing the block with each add
+// copied it and touched fresh pages again for every channel.
+void LogGroup::allocate_block() {
+  if (!datasets_) throw LogError("log is closed: cannot write " + path_);
+  values_.assign(datasets_->values.size() * stride_, kMissingValue);
+  int_values_.assign(datasets_->int_values.size() * stride_, kMissingInt);
 }
 
 void LogGroup::flush_block() {

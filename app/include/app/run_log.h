@@ -90,6 +90,7 @@ class LogGroup {
   void begin_sample(double time_s) {
     if (!(time_s > last_time_s_ && time_s < kNoEnd)) [[unlikely]] reject_time(time_s);
     if (rows_ == block_) [[unlikely]] flush_block();
+    if (values_.empty()) [[unlikely]] allocate_block();
     last_time_s_ = time_s;
     row_ = rows_++;
     values_[row_] = time_s;  // channel 0 is time_s
@@ -114,6 +115,7 @@ class LogGroup {
  private:
   friend class RunLog;
   LogGroup(detail::LogFile& file, std::string path, double rate_hz, std::uint32_t id);
+  void allocate_block();
   void flush_block();
   void release();  // closes the datasets (before the file); the group is unusable afterwards
   void require_declaring(std::string_view name) const;
