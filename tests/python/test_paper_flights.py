@@ -5,8 +5,9 @@ the seed of the figures in docs/results.md, whose tables give seeds 1-5 and 1-3.
 Nominal, 30-100 s: |h - 980| <= 20 m, RMS phi <= 2 deg, RMS (V - 92.6) <= 3 m/s; psi within
 3 deg of 300 by T = 200 s; the descent ends within 10 m of 100 m and undershoots it by no more
 than 10 m.
-RMS beta <= 1 deg is not met on our plant (docs/results.md: light turbulence alone moves the
-air-relative beta by about 0.7 deg RMS); asserted instead: no more sideslip than the baseline's
+RMS beta <= 1 deg is met on one seed of five (docs/results.md: light turbulence's side gust alone
+is 1.37 deg RMS of -v_g/V, and its part above 0.15 Hz, 0.6-0.7 deg of beta, no controller
+rejects); asserted instead: no more sideslip than the baseline's
 yaw damper leaves on the same seed. Elevator lock: classified, flown on the stabilizer, altitude
 within 50 m from 40 s to the descent, heading change and descent flown. Baselines: the
 elevator lock loses altitude hold (the pitch-up of the paper), the rudder runaway the heading."""
