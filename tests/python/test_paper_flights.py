@@ -10,7 +10,8 @@ is 1.37 deg RMS of -v_g/V, and its part above 0.15 Hz, 0.6-0.7 deg of beta, no c
 rejects); asserted instead: no more sideslip than the baseline's
 yaw damper leaves on the same seed. Elevator lock: classified, flown on the stabilizer, altitude
 within 50 m from 40 s to the descent, heading change and descent flown. Baselines: the
-elevator lock loses altitude hold (the pitch-up of the paper), the rudder runaway the heading."""
+elevator lock loses altitude hold (the pitch-up of the paper), the rudder runaway the heading.
+Beyond the paper, the same configuration flies the elevator lock at T = 40 s and at +1 deg."""
 import sys
 import pathlib
 
@@ -92,6 +93,20 @@ class PaperFlights(TempDirTest):
                 self.assertEqual(spc.declared[0][1], "elevator_lock")
                 self.assertLessEqual(np.abs(spc.window("h_m", 40, 200) - 980.0).max(), 50.0)
                 self.assertGreater(spc.window("V_tas_mps", 40, 200).min(), 75.0)
+                self.assert_heading_change_and_descent(spc)
+
+    def test_elevator_lock_at_another_time_and_angle_is_flown_by_the_same_configuration(self):
+        # issue 6's generalisation: the lock at T = 40 s, and at +1 deg (docs/results.md, Beyond the paper)
+        elevators = "[right_inner_elevator, left_inner_elevator, right_outer_elevator, left_outer_elevator]"
+        for onset, angle in ((40, -2.33), (18, 1)):
+            with self.subTest(onset=onset, angle=angle):
+                fault = f"[{{t_s: {onset}, kind: lock_in_place, controls: {elevators}, position_deg: {angle}}}]"
+                spc = self.fly("elevator_lock", "--set", "faults=" + fault)
+                self.assertEqual(spc.status, "completed")
+                self.assertEqual([label for _, label in spc.declared], ["elevator_lock"])
+                self.assertLessEqual(spc.declared[0][0] - onset, 10.0)  # the paper's 10 s
+                self.assertEqual(int(spc.input_set[-1]), ELEVATOR_LOCK_SET)
+                self.assertLessEqual(np.abs(spc.window("h_m", 40, 200) - 980.0).max(), 50.0)
                 self.assert_heading_change_and_descent(spc)
 
     def test_rudder_runaway_baseline_cannot_hold_heading(self):

@@ -4,7 +4,10 @@ dead-input test and held (not banged between its stops), back on its roll refere
 of the fault, the heading change within 5 deg by T = 200 s and the descent flown. Seed 8 of the eight
 reported in docs/results.md; and seed 6, which climbed away before the altitude law's rate was
 low-passed and was the weakest in roll on the unanticipated model identified at 0.03 EPR (10.8 deg
-RMS off its reference over 58-100 s; 1.8 deg now), and flies the heading change and the descent."""
+RMS off its reference over 58-100 s; 1.8 deg now), and flies the heading change and the descent.
+Beyond the paper, with the same configuration (issue 6's generalisation; the campaign
+scenarios/campaigns/rudder_runaway_robustness.yaml has the counts over seeds 1-24): the runaway
+to +25 deg, in moderate turbulence, and with its onset at T = 40 s, each on seed 1."""
 import sys
 import pathlib
 
@@ -60,3 +63,29 @@ class RudderRunawayRecovery(TempDirTest):
         self.assertLess(abs(psi[np.searchsorted(t, 200.0)] - 300.0), 5.0)
         self.assertGreater(h[t > 200].min(), 90.0)
         self.assertLess(abs(h[-1] - 100.0), 10.0)
+
+    def test_the_same_configuration_recovers_beyond_the_paper(self):
+        runaway = "{{t_s: {onset}, kind: runaway, controls: [upper_rudder, lower_rudder], target_deg: {target}, rate_deg_s: 50}}"
+        cases = {"to +25 deg": (18, 25, ()),
+                 "moderate turbulence": (18, -25, ("--set", "turbulence.intensity=moderate")),
+                 "onset at 40 s": (40, -25, ())}
+        for name, (onset, target, extra) in cases.items():
+            with self.subTest(name):
+                log = self.dir / f"rr_{onset}_{target}_{len(extra)}.h5"
+                fault = runaway.format(onset=onset, target=target)
+                fly(ROOT / "scenarios" / "rudder_runaway.yaml", log, "--seed", "1", "--set", f"faults=[{fault}]",
+                    *extra, timeout=300)
+                with h5py.File(log, "r") as f:
+                    self.assertEqual(text(f.attrs["status"]), "completed")
+                    events = [(float(a), text(b), text(c)) for a, b, c in
+                              zip(f["events/time_s"][:], f["events/kind"][:], f["events/text"][:])]
+                    t, psi, h = f["plant/time_s"][:], f["plant/psi_deg"][:], f["plant/h_m"][:]
+                declared = [a for a, b, c in events if b == "fdi" and c == "declared unanticipated"]
+                self.assertEqual(len(declared), 1, events)
+                self.assertLess(declared[0] - onset, 6.0)
+                dead = [c for a, b, c in events if b == "dead input"]
+                self.assertEqual(len(dead), 1, events)
+                self.assertTrue(dead[0].startswith("rudder held at"), dead)
+                self.assertLess(abs(psi[np.searchsorted(t, 200.0)] - 300.0), 5.0)
+                self.assertGreater(h[t > 200].min(), 80.0)
+                self.assertLess(h[t > 200].min(), 110.0)
