@@ -50,8 +50,8 @@ class Flight:
 
 
 class PaperFlights(TempDirTest):
-    def fly(self, scenario, *extra, seed=1):
-        log = self.dir / (scenario.replace("/", "_") + f"_{seed}.h5")
+    def fly(self, scenario, *extra, seed=1, tag=""):
+        log = self.dir / (scenario.replace("/", "_") + f"_{seed}{tag}.h5")
         fly(ROOT / "scenarios" / (scenario + ".yaml"), log, "--seed", str(seed), *extra, timeout=300,
             exit_codes=(0, 3))
         return Flight(log)
@@ -97,11 +97,9 @@ class PaperFlights(TempDirTest):
 
     def test_elevator_lock_at_another_time_and_angle_is_flown_by_the_same_configuration(self):
         # issue 6's generalisation: the lock at T = 40 s, and at +1 deg (docs/results.md, Beyond the paper)
-        elevators = "[right_inner_elevator, left_inner_elevator, right_outer_elevator, left_outer_elevator]"
-        for onset, angle in ((40, -2.33), (18, 1)):
-            with self.subTest(onset=onset, angle=angle):
-                fault = f"[{{t_s: {onset}, kind: lock_in_place, controls: {elevators}, position_deg: {angle}}}]"
-                spc = self.fly("elevator_lock", "--set", "faults=" + fault)
+        for onset, key, value in ((40, "t_s", 40), (18, "position_deg", 1)):
+            with self.subTest(key=key, value=value):
+                spc = self.fly("elevator_lock", "--set", f"faults[0].{key}={value}", tag="_" + key)
                 self.assertEqual(spc.status, "completed")
                 self.assertEqual([label for _, label in spc.declared], ["elevator_lock"])
                 self.assertLessEqual(spc.declared[0][0] - onset, 10.0)  # the paper's 10 s

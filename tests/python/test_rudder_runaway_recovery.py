@@ -65,24 +65,21 @@ class RudderRunawayRecovery(TempDirTest):
         self.assertLess(abs(h[-1] - 100.0), 10.0)
 
     def test_the_same_configuration_recovers_beyond_the_paper(self):
-        runaway = "{{t_s: {onset}, kind: runaway, controls: [upper_rudder, lower_rudder], target_deg: {target}, rate_deg_s: 50}}"
-        cases = {"to +25 deg": (18, 25, ()),
-                 "moderate turbulence": (18, -25, ("--set", "turbulence.intensity=moderate")),
-                 "onset at 40 s": (40, -25, ())}
-        for name, (onset, target, extra) in cases.items():
+        cases = {"to +25 deg": (18, ("--set", "faults[0].target_deg=25")),
+                 "moderate turbulence": (18, ("--set", "turbulence.intensity=moderate")),
+                 "onset at 40 s": (40, ("--set", "faults[0].t_s=40"))}
+        for name, (onset, extra) in cases.items():
             with self.subTest(name):
-                log = self.dir / f"rr_{onset}_{target}_{len(extra)}.h5"
-                fault = runaway.format(onset=onset, target=target)
-                fly(ROOT / "scenarios" / "rudder_runaway.yaml", log, "--seed", "1", "--set", f"faults=[{fault}]",
-                    *extra, timeout=300)
+                log = self.dir / (name.replace(" ", "_") + ".h5")
+                fly(ROOT / "scenarios" / "rudder_runaway.yaml", log, "--seed", "1", *extra, timeout=300)
                 with h5py.File(log, "r") as f:
                     self.assertEqual(text(f.attrs["status"]), "completed")
                     events = [(float(a), text(b), text(c)) for a, b, c in
                               zip(f["events/time_s"][:], f["events/kind"][:], f["events/text"][:])]
                     t, psi, h = f["plant/time_s"][:], f["plant/psi_deg"][:], f["plant/h_m"][:]
-                declared = [a for a, b, c in events if b == "fdi" and c == "declared unanticipated"]
-                self.assertEqual(len(declared), 1, events)
-                self.assertLess(declared[0] - onset, 6.0)
+                declared = [(a, c) for a, b, c in events if b == "fdi"]
+                self.assertEqual([c for _, c in declared], ["declared unanticipated"], events)
+                self.assertLessEqual(declared[0][0] - onset, 5.2)  # the paper's 23.2 s for its onset at 18 s
                 dead = [c for a, b, c in events if b == "dead input"]
                 self.assertEqual(len(dead), 1, events)
                 self.assertTrue(dead[0].startswith("rudder held at"), dead)
