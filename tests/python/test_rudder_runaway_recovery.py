@@ -18,14 +18,20 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from b747sim_testing import ROOT, TempDirTest, fly, text  # noqa: E402
 
 
+
+def read_events(log):
+    """The log's events table as (time_s, kind, text) tuples."""
+    return [(float(a), text(b), text(c)) for a, b, c in
+            zip(log["events/time_s"][:], log["events/kind"][:], log["events/text"][:])]
+
+
 class RudderRunawayRecovery(TempDirTest):
     def test_spc_isolates_the_dead_rudder_and_flies_the_trajectory(self):
         log = self.dir / "rr.h5"
         fly(ROOT / "scenarios" / "rudder_runaway.yaml", log, "--seed", "8", timeout=300)
         with h5py.File(log, "r") as f:
             self.assertEqual(text(f.attrs["status"]), "completed")
-            events = [(float(a), text(b), text(c)) for a, b, c in
-                      zip(f["events/time_s"][:], f["events/kind"][:], f["events/text"][:])]
+            events = read_events(f)
             p = f["plant"]
             t = p["time_s"][:]
             phi, psi, h = p["phi_deg"][:], p["psi_deg"][:], p["h_m"][:]
@@ -74,8 +80,7 @@ class RudderRunawayRecovery(TempDirTest):
                 fly(ROOT / "scenarios" / "rudder_runaway.yaml", log, "--seed", "1", *extra, timeout=300)
                 with h5py.File(log, "r") as f:
                     self.assertEqual(text(f.attrs["status"]), "completed")
-                    events = [(float(a), text(b), text(c)) for a, b, c in
-                              zip(f["events/time_s"][:], f["events/kind"][:], f["events/text"][:])]
+                    events = read_events(f)
                     t, psi, h = f["plant/time_s"][:], f["plant/psi_deg"][:], f["plant/h_m"][:]
                 declared = [(a, c) for a, b, c in events if b == "fdi"]
                 self.assertEqual([c for _, c in declared], ["declared unanticipated"], events)
